@@ -1,0 +1,6 @@
+#include <cstdio>
+
+int main() {
+  std::puts("bijam: under construction");
+  return 0;
+}

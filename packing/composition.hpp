@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstddef>
+
+namespace bijam {
+
+// Species counts and radii of a bidisperse packing. Lengths are in units of the
+// large-disk diameter, so r_L = 1/2 and r_S = delta/2.
+struct Composition {
+  double delta = 1.0;        // r_S / r_L
+  std::size_t n_large = 0;   // N_L
+  std::size_t n_small = 0;   // N_S
+  double xs_requested = 0.0; // X_S that was asked for (converted from f_n if given)
+  double xs = 0.0;           // realised X_S = N_S delta^2 / (N_L + N_S delta^2)
+  double fn = 0.0;           // realised number fraction N_S / N
+
+  std::size_t total() const { return n_large + n_small; }
+  double radius_large() const { return 0.5; }
+  double radius_small() const { return 0.5 * delta; }
+};
+
+// X_S = f_n delta^2 / (1 - f_n + f_n delta^2) and its inverse.
+double xs_from_fn(double fn, double delta);
+double fn_from_xs(double xs, double delta);
+
+// Integer counts by rounding N_S / N_L = X_S / ((1 - X_S) delta^2). Throws InputError
+// for values outside the allowed ranges or when rounding empties a species that
+// 0 < X_S < 1 asks for.
+Composition composition_from_xs(double delta, double xs, std::size_t n);
+Composition composition_from_fn(double delta, double fn, std::size_t n);
+
+} // namespace bijam

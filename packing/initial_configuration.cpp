@@ -1,0 +1,23 @@
+#include "packing/initial_configuration.hpp"
+
+#include "packing/random.hpp"
+
+namespace bijam {
+
+Packing random_packing(const Composition& c, double phi_init, std::uint64_t seed) {
+  Packing p = empty_packing(c, phi_init);
+  Rng rng(seed);
+  for (double& x : p.pos)
+    x = rng.uniform(0.0, p.box);
+  return p;
+}
+
+std::vector<double> random_velocities(std::size_t n, double v0, std::uint64_t seed) {
+  Rng rng(seed ^ 0x5bd1e9955bd1e995ULL);
+  std::vector<double> v(2 * n);
+  for (double& x : v)
+    x = rng.uniform(-v0, v0);
+  return v;
+}
+
+} // namespace bijam

@@ -1,0 +1,20 @@
+#pragma once
+
+#include "packing/composition.hpp"
+#include "packing/packing.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace bijam {
+
+// Disks placed uniformly at random (overlaps allowed) in a box of packing
+// fraction phi_init. Both backends start from this, so a seed names the same
+// initial disks for DEM and FIRE.
+Packing random_packing(const Composition& c, double phi_init, std::uint64_t seed);
+
+// Velocities uniform in [-v0, v0] per component, from a stream of the same seed
+// that is independent of the positions' stream.
+std::vector<double> random_velocities(std::size_t n, double v0, std::uint64_t seed);
+
+} // namespace bijam

@@ -1,0 +1,191 @@
+#include "packing/neighbour_list.hpp"
+
+#include "packing/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace bijam {
+
+NeighbourList::NeighbourList(double skin) : skin_(skin) {
+  if (!(skin > 0.0))
+    throw InputError(fmt::format("neighbour skin = {} must be positive", skin));
+}
+
+namespace {
+
+struct SpeciesGroup {
+  std::vector<std::uint32_t> members;
+  double radius = 0.0;
+  int cells = 0; // per side; 0 means sweep all members
+};
+
+} // namespace
+
+void NeighbourList::build(const Packing& p) {
+  const std::size_t n = p.size();
+  const double box = p.box;
+  const double inv_box = 1.0 / box;
+  pairs_.clear();
+  wrapped_.resize(2 * n);
+  for (std::size_t k = 0; k < 2 * n; ++k)
+    wrapped_[k] = p.pos[k] - box * std::floor(p.pos[k] * inv_box);
+
+  std::array<SpeciesGroup, 2> groups;
+  double r_max = 0.0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    auto& g = groups[static_cast<std::size_t>(p.species[i])];
+    g.members.push_back(i);
+    g.radius = std::max(g.radius, p.radius[i]);
+    r_max = std::max(r_max, p.radius[i]);
+  }
+  if (box < 2.0 * (2.0 * r_max + skin_))
+    throw InputError(fmt::format(
+        "the periodic box (side {:.4g}) is smaller than twice the interaction range {:.4g}: "
+        "use more disks or a lower packing fraction",
+        box, 2.0 * r_max + skin_));
+
+  // Bin each group into its own grid; cell_start_ holds all grids back to back.
+  std::array<std::size_t, 2> grid_offset{};
+  cell_start_.clear();
+  cell_members_.resize(n);
+  cell_of_.resize(n);
+  for (std::size_t s = 0; s < groups.size(); ++s) {
+    auto& g = groups[s];
+    grid_offset[s] = cell_start_.size();
+    const int cells = static_cast<int>(std::floor(box / (2.0 * g.radius + skin_)));
+    g.cells = (g.members.empty() || cells < 3) ? 0 : cells;
+    if (g.cells == 0)
+      continue;
+    const std::size_t ncell = static_cast<std::size_t>(g.cells) * g.cells;
+    const std::size_t base = cell_start_.size();
+    cell_start_.resize(base + ncell + 1, 0);
+    const double per_cell = g.cells * inv_box;
+    for (std::uint32_t i : g.members) {
+      const int cx = std::min(static_cast<int>(wrapped_[2 * i] * per_cell), g.cells - 1);
+      const int cy = std::min(static_cast<int>(wrapped_[2 * i + 1] * per_cell), g.cells - 1);
+      cell_of_[i] = static_cast<std::uint32_t>(cy * g.cells + cx);
+      ++cell_start_[base + cell_of_[i] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c)
+      cell_start_[base + c + 1] += cell_start_[base + c];
+    // The members of group s fill a contiguous stretch of cell_members_.
+    std::vector<std::uint32_t> fill(cell_start_.begin() + static_cast<std::ptrdiff_t>(base),
+                                    cell_start_.begin() + static_cast<std::ptrdiff_t>(base + ncell));
+    const std::uint32_t member_base = s == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
+    for (std::uint32_t i : g.members)
+      cell_members_[member_base + fill[cell_of_[i]]++] = i;
+  }
+
+  auto consider = [&](std::uint32_t i, std::uint32_t j) {
+    double dx = minimum_image(p.pos[2 * i] - p.pos[2 * j], box, inv_box);
+    double dy = minimum_image(p.pos[2 * i + 1] - p.pos[2 * j + 1], box, inv_box);
+    const double range = p.radius[i] + p.radius[j] + skin_;
+    if (dx * dx + dy * dy < range * range)
+      pairs_.push_back({i, j});
+  };
+
+  for (std::size_t b = 0; b < groups.size(); ++b) {
+    for (std::size_t a = 0; a < groups.size(); ++a) {
+      const auto& ga = groups[a];
+      const auto& gb = groups[b];
+      // Each unordered pair of groups is handled once, from the smaller disks.
+      const bool searches = ga.radius > gb.radius || (ga.radius == gb.radius && a <= b);
+      if (!searches || ga.members.empty() || gb.members.empty())
+        continue;
+      const bool same = a == b;
+      const std::uint32_t member_base = a == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
+      for (std::uint32_t i : gb.members) {
+        if (ga.cells == 0) {
+          for (std::uint32_t j : ga.members)
+            if (!same || j > i)
+              consider(i, j);
+          continue;
+        }
+        const double per_cell = ga.cells * inv_box;
+        const int cx = std::min(static_cast<int>(wrapped_[2 * i] * per_cell), ga.cells - 1);
+        const int cy = std::min(static_cast<int>(wrapped_[2 * i + 1] * per_cell), ga.cells - 1);
+        for (int oy = -1; oy <= 1; ++oy) {
+          const int y = (cy + oy + ga.cells) % ga.cells;
+          for (int ox = -1; ox <= 1; ++ox) {
+            const int x = (cx + ox + ga.cells) % ga.cells;
+            const std::size_t c = grid_offset[a] + static_cast<std::size_t>(y * ga.cells + x);
+            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+              const std::uint32_t j = cell_members_[member_base + k];
+              if (!same || j > i)
+                consider(i, j);
+            }
+          }
+        }
+      }
+    }
+  }
+  std::sort(pairs_.begin(), pairs_.end(), [](const PairIndex& l, const PairIndex& r) {
+    return l.i != r.i ? l.i < r.i : l.j < r.j;
+  });
+
+  reduced_at_build_.resize(2 * n);
+  for (std::size_t k = 0; k < 2 * n; ++k)
+    reduced_at_build_[k] = p.pos[k] * inv_box;
+  box_at_build_ = box;
+  max_pair_range_ = 2.0 * r_max;
+  size_at_build_ = n;
+  ++builds_;
+}
+
+bool NeighbourList::needs_rebuild(const Packing& p) const {
+  if (builds_ == 0 || p.size() != size_at_build_)
+    return true;
+  // A pair outside the list was at least a + skin apart at the build (a = r_i + r_j).
+  // After rescaling by s and moves of at most m (in box units) it is at least
+  // s (a + skin) - 2 L m apart, which must stay >= a for every a <= 2 r_max.
+  const double s = p.box / box_at_build_;
+  const double margin = s * skin_ + std::min(0.0, (s - 1.0) * max_pair_range_);
+  if (margin <= 0.0)
+    return true;
+  const double inv_box = 1.0 / p.box;
+  const double limit = margin / (2.0 * p.box); // on m, in reduced units
+  const double limit2 = limit * limit;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    double du = p.pos[2 * i] * inv_box - reduced_at_build_[2 * i];
+    double dv = p.pos[2 * i + 1] * inv_box - reduced_at_build_[2 * i + 1];
+    du -= std::nearbyint(du);
+    dv -= std::nearbyint(dv);
+    if (du * du + dv * dv > limit2)
+      return true;
+  }
+  return false;
+}
+
+bool NeighbourList::update(const Packing& p) {
+  if (!needs_rebuild(p))
+    return false;
+  build(p);
+  return true;
+}
+
+std::vector<PairIndex> brute_force_pairs(const Packing& p, double skin) {
+  std::vector<PairIndex> out;
+  const double inv_box = 1.0 / p.box;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      const double dx = minimum_image(p.pos[2 * i] - p.pos[2 * j], p.box, inv_box);
+      const double dy = minimum_image(p.pos[2 * i + 1] - p.pos[2 * j + 1], p.box, inv_box);
+      const double range = p.radius[i] + p.radius[j] + skin;
+      if (dx * dx + dy * dy < range * range)
+        out.push_back({i, j});
+    }
+  return out;
+}
+
+double default_skin(const Packing& p) {
+  double r_min = p.radius.empty() ? 0.5 : p.radius.front();
+  for (double r : p.radius)
+    r_min = std::min(r_min, r);
+  return 0.5 * r_min;
+}
+
+} // namespace bijam

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "packing/composition.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace bijam {
+
+enum class Species : std::uint8_t { Large = 0, Small = 1 };
+
+// A periodic square box of side `box` holding disks. Positions are stored
+// interleaved (x0, y0, x1, y1, ...) and need not be wrapped into the box:
+// every distance is taken with the minimum-image convention.
+struct Packing {
+  double box = 1.0;
+  std::vector<double> pos;
+  std::vector<double> radius;
+  std::vector<Species> species;
+
+  std::size_t size() const { return radius.size(); }
+  double disk_area() const;
+  double phi() const;
+  // Affine compression or decompression: rescales the box and every position.
+  void set_phi(double phi);
+  void wrap();
+};
+
+double box_for_phi(double disk_area, double phi);
+
+inline double minimum_image(double d, double box, double inv_box) {
+  return d - box * __builtin_nearbyint(d * inv_box);
+}
+
+// Disks of each species laid out in a box of packing fraction phi, without positions.
+Packing empty_packing(const Composition& c, double phi);
+
+} // namespace bijam
