@@ -61,7 +61,7 @@ TEST_CASE("the list stays valid under affine compression", "[packing][neighbours
     // Small steps must not trigger a rebuild and must keep every contact listed;
     // the criterion must ask for a rebuild before a contact can be missed.
     double phi = p.phi();
-    for (int step = 0; step < 400; ++step) {
+    for (int step = 0; step < 500; ++step) {
       phi *= 1.001;
       p.set_phi(phi);
       list.update(p);
