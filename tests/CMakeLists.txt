@@ -1,13 +1,21 @@
 include(Catch)
 
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(bijam_tests ${test_sources})
-target_link_libraries(bijam_tests PRIVATE bijam_sweeps bijam_compare Catch2::Catch2)
-target_compile_definitions(bijam_tests PRIVATE BIJAM_EXECUTABLE="$<TARGET_FILE:bijam>")
-add_dependencies(bijam_tests bijam)
+# One executable per test file, so a file being worked on never stops the
+# others from building; Catch's main is compiled once.
+add_library(bijam_catch_main OBJECT main.cpp)
+target_link_libraries(bijam_catch_main PUBLIC Catch2::Catch2)
 
-# Tests tagged [validation] are long physics runs: they carry the ctest label
-# "validation" and are left out of the default run (ctest -LE validation).
-catch_discover_tests(bijam_tests TEST_SPEC "~[validation]" TEST_PREFIX "unit: ")
-catch_discover_tests(bijam_tests TEST_SPEC "[validation]" TEST_PREFIX "validation: "
-                     PROPERTIES LABELS validation)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${test_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} $<TARGET_OBJECTS:bijam_catch_main>)
+  target_link_libraries(${name} PRIVATE bijam_sweeps bijam_compare Catch2::Catch2)
+  target_compile_definitions(${name} PRIVATE BIJAM_EXECUTABLE="$<TARGET_FILE:bijam>"
+                                             BIJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} bijam)
+  # Tests tagged [validation] are long physics runs: they carry the ctest label
+  # "validation" and are left out of the default run (ctest -LE validation).
+  catch_discover_tests(${name} TEST_SPEC "~[validation]" TEST_PREFIX "${name}: ")
+  catch_discover_tests(${name} TEST_SPEC "[validation]" TEST_PREFIX "${name}: "
+                       PROPERTIES LABELS validation)
+endforeach()

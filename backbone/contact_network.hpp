@@ -1,0 +1,45 @@
+#pragma once
+
+#include "packing/contact_law.hpp"
+#include "packing/neighbour_list.hpp"
+#include "packing/packing.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace bijam {
+
+// The paper's classes: Z >= 4 rigid (backbone), Z = 3 marginal, Z < 3 rattler.
+enum class ParticleClass : std::uint8_t { Rattler = 0, Marginal = 1, Backbone = 2 };
+
+enum class BackboneRule {
+  Paper,  // backbone = Z >= 4, counted over all contacts (Petit & Sperl)
+  Pruned, // iteratively remove disks with Z < d + 1 = 3 until none is left
+};
+
+struct NetworkOptions {
+  BackboneRule rule = BackboneRule::Paper;
+  // A pair counts as a contact only if its elastic energy exceeds this: what
+  // lies below is the residue a minimiser leaves in an unjammed state, not a
+  // load-bearing contact (1e-22 is an overlap of 1.4e-11 d_L harmonic, about
+  // 3e-9 d_L Hertz, far below the overlaps of any jammed state we resolve).
+  double contact_energy_floor = 1e-22;
+};
+
+struct ContactNetwork {
+  std::vector<std::uint32_t> i, j;      // contacts
+  std::vector<double> overlap;          // alpha of each contact
+  std::vector<double> force;            // |F| of each contact
+  std::vector<int> z;                   // per-disk coordination over all contacts
+  std::vector<ParticleClass> cls;       // per-disk class under the rule
+  std::vector<bool> in_backbone;        // per-disk backbone membership under the rule
+};
+
+ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                               const NetworkOptions& opt = {});
+
+// Iterative removal of disks with fewer than k contacts among the remaining ones.
+std::vector<bool> prune_below(const std::vector<std::uint32_t>& i,
+                              const std::vector<std::uint32_t>& j, std::size_t n, int k);
+
+} // namespace bijam

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "backbone/contact_network.hpp"
+#include "backbone/transitions.hpp"
+#include "packing/composition.hpp"
+#include "packing/packing.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace bijam {
+
+// What both backends are asked to do for one packing: the same composition,
+// seed, contact law and branch limits, and the same analysis of the result.
+struct RunRequest {
+  Composition composition;
+  std::uint64_t seed = 1;
+  std::string contact = "hertz";
+  double phi_init = 0.3;
+  double phi0 = 0.7;
+  double phi_max = 0.95;
+  double skin = 0.0; // 0: default_skin() of the packing
+  NetworkOptions network;
+  LocatorOptions locator;
+  // A configuration to start from instead of random_packing(composition, phi_init, seed).
+  std::optional<Packing> initial;
+  // Called with one short line now and then while the run goes on; may be empty.
+  std::function<void(const std::string&)> progress;
+};
+
+} // namespace bijam

@@ -1,0 +1,48 @@
+#pragma once
+
+#include "backbone/contact_network.hpp"
+#include "packing/contact_law.hpp"
+#include "packing/neighbour_list.hpp"
+#include "packing/packing.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace bijam {
+
+// The observables of one state of a packing (DESIGN.md, "Backbone and observables").
+struct StateObservables {
+  double phi = 0.0;
+  double pressure = 0.0;            // virial, elastic part
+  double energy_per_particle = 0.0; // elastic
+  double kinetic_per_particle = 0.0;
+  double z_mean = 0.0;              // over all disks, contacts above the floor
+  double z_backbone = 0.0;          // mean Z within the backbone (0 if empty)
+  double n_large = 0.0;             // N_L^c / N_L
+  double n_small = 0.0;             // N_S^c / N_S (0 if N_S = 0)
+  double n_large_of_all = 0.0;      // N_L^c / N (the paper's normalisation)
+  double n_small_of_all = 0.0;      // N_S^c / N
+  double mean_overlap = 0.0;        // sum alpha / (d_L N_c)
+  double max_overlap = 0.0;
+  double rattler_fraction = 0.0;    // disks of class Rattler / N
+  std::size_t contacts = 0;
+  bool converged = true;            // the minimiser (or integrator) reached its criterion
+};
+
+StateObservables observe_state(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                               const NetworkOptions& opt, double kinetic_energy = 0.0);
+StateObservables observe_network(const Packing& p, const ContactNetwork& net,
+                                 const ContactLaw& law, double kinetic_energy);
+
+// A state kept in full: what is stored at each transition.
+struct FullState {
+  StateObservables observables;
+  Packing packing;
+  std::vector<int> z;
+  std::vector<ParticleClass> cls;
+};
+
+FullState capture_state(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                        const NetworkOptions& opt, double kinetic_energy = 0.0);
+
+} // namespace bijam

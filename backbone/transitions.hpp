@@ -1,0 +1,44 @@
+#pragma once
+
+#include "backbone/trace.hpp"
+
+#include <cstddef>
+#include <optional>
+
+namespace bijam {
+
+enum class RigidityCriterion {
+  Energy,   // minimised energy per particle above a threshold (FIRE)
+  Pressure, // pressure above a threshold (DEM)
+};
+
+struct LocatorOptions {
+  RigidityCriterion criterion = RigidityCriterion::Energy;
+  double energy_threshold = 1e-16; // per particle, reduced units
+  double pressure_threshold = 1e-6;
+  double ns_threshold = 0.6; // n_S* (per-species fraction N_S^c / N_S)
+  // phi_J2 must lie at least this far above phi_J1 to count as a second transition.
+  double min_gap = 1e-3;
+  // A branch counts as unjammed only after this many consecutive unjammed states,
+  // so one noisy sample does not end it (1 is exact for minimised traces).
+  std::size_t persistence = 1;
+};
+
+struct Transitions {
+  int count = 0; // 0 (never jammed), 1 or 2
+  double phi_j1 = 0.0;
+  std::optional<double> phi_j2;
+  std::size_t index_j1 = 0; // into the trace's states
+  std::optional<std::size_t> index_j2;
+};
+
+bool is_rigid(const StateObservables& s, const LocatorOptions& opt);
+
+// Locates phi_J1 and phi_J2 on a trace (any order of states; read from high phi
+// down, as along a decompression): phi_J1 is the lowest phi of the rigid stretch
+// that starts at the highest phi; phi_J2 the lowest phi above phi_J1 from which
+// n_S stays at or above n_S* up the branch, reported only if it lies min_gap above
+// phi_J1 and n_S at phi_J1 was below n_S*.
+Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt);
+
+} // namespace bijam
