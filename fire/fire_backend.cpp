@@ -1,0 +1,211 @@
+#include "fire/fire_backend.hpp"
+
+#include "fire/quasistatic.hpp"
+#include "packing/error.hpp"
+#include "packing/initial_configuration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace bijam {
+
+namespace {
+
+void check_settings(const RunRequest& r, const FireSettings& s) {
+  if (!(r.phi_init > 0.0 && r.phi_init < r.phi0 && r.phi0 < r.phi_max && r.phi_max < 1.0))
+    throw InputError(fmt::format("packing fractions must satisfy 0 < phi_init < phi0 < phi_max < 1 "
+                                 "(got {}, {}, {})",
+                                 r.phi_init, r.phi0, r.phi_max));
+  if (!(s.phi_step > 0.0 && s.phi_step <= r.phi_max - r.phi0))
+    throw InputError(fmt::format("phi step = {} must be positive and at most phi_max - phi0", s.phi_step));
+  if (!(s.j1_resolution > 0.0) || !(s.j2_resolution > 0.0))
+    throw InputError("the phi_J1 and phi_J2 resolutions must be positive");
+  if (!(s.minimisation.force_tolerance > 0.0))
+    throw InputError(fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
+}
+
+double law_constant(const ContactLaw& law) {
+  return std::visit(
+      [](const auto& l) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(l)>, Harmonic>)
+          return l.k;
+        else
+          return l.e_star;
+      },
+      law);
+}
+
+// The next-lower state below `index` on a branch sorted by decreasing phi.
+std::size_t next_lower(const Trace& t, std::size_t index) {
+  std::size_t best = index;
+  for (std::size_t k = 0; k < t.states.size(); ++k)
+    if (t.states[k].phi < t.states[index].phi &&
+        (best == index || t.states[k].phi > t.states[best].phi))
+      best = k;
+  return best;
+}
+
+void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& s,
+                       const ContactLaw& law, double skin) {
+  Parameters& p = out.parameters;
+  p.set("backend", std::string("fire"));
+  p.set("contact", out.contact);
+  p.set(out.contact == "hertz" ? "E_star" : "k", law_constant(law));
+  p.set("minimiser", s.minimiser);
+  p.set("seed", static_cast<std::int64_t>(r.seed));
+  p.set("delta", r.composition.delta);
+  p.set("xs_requested", r.composition.xs_requested);
+  p.set("xs", r.composition.xs);
+  p.set("fn", r.composition.fn);
+  p.set("N", static_cast<std::int64_t>(r.composition.total()));
+  p.set("N_L", static_cast<std::int64_t>(r.composition.n_large));
+  p.set("N_S", static_cast<std::int64_t>(r.composition.n_small));
+  p.set("initial_configuration", std::string(r.initial ? "given" : "random"));
+  p.set("phi_init", r.phi_init);
+  p.set("phi0", r.phi0);
+  p.set("phi_max", r.phi_max);
+  p.set("phi_step", s.phi_step);
+  p.set("j1_resolution", s.j1_resolution);
+  p.set("j2_resolution", s.j2_resolution);
+  p.set("force_tolerance", s.minimisation.force_tolerance);
+  p.set("energy_floor_per_particle", s.minimisation.energy_floor_per_particle);
+  p.set("max_iterations", static_cast<std::int64_t>(s.minimisation.max_iterations));
+  p.set("skin", skin);
+  p.set("backbone_rule", std::string(r.network.rule == BackboneRule::Paper ? "paper" : "pruned"));
+  p.set("contact_energy_floor", r.network.contact_energy_floor);
+  p.set("rigidity_criterion", std::string("energy"));
+  p.set("energy_threshold", r.locator.energy_threshold);
+  p.set("ns_threshold", r.locator.ns_threshold);
+  p.set("j2_min_gap", r.locator.min_gap);
+  p.set("persistence", static_cast<std::int64_t>(r.locator.persistence));
+}
+
+} // namespace
+
+RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
+  check_settings(request, settings);
+  const auto start = std::chrono::steady_clock::now();
+  const ContactLaw law = contact_law_from_name(request.contact);
+  auto minimiser = make_minimiser(settings.minimiser);
+
+  Packing packing = request.initial ? *request.initial
+                                    : random_packing(request.composition, request.phi_init,
+                                                     request.seed);
+  if (request.initial)
+    packing.set_phi(request.phi_init);
+  const double skin = request.skin > 0.0 ? request.skin : default_skin(packing);
+  // Fail on a box too small for the densest state before any work is done.
+  {
+    Packing densest = packing;
+    densest.set_phi(request.phi_max);
+    NeighbourList(skin).build(densest);
+  }
+
+  RunResult out;
+  out.backend = "fire";
+  out.contact = contact_law_name(law);
+  out.minimiser = minimiser->name();
+  out.seed = request.seed;
+  out.composition = request.composition;
+  record_parameters(out, request, settings, law, skin);
+
+  LocatorOptions locator = request.locator;
+  locator.criterion = RigidityCriterion::Energy;
+  auto rigid = [&](const StateObservables& s) { return is_rigid(s, locator); };
+  auto small_jammed = [&](const StateObservables& s) {
+    return rigid(s) && s.n_small >= locator.ns_threshold;
+  };
+  auto say = [&](const std::string& line) {
+    if (request.progress)
+      request.progress(line);
+  };
+
+  QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), settings.minimisation,
+                           request.network);
+  driver.relax_at(request.phi_init);
+  const StateObservables start_state = driver.relax_at(request.phi0);
+
+  RecordedBranch compression{Trace{"compression", {}}, {}, {}};
+  compression.add(start_state, packing);
+  const double step = settings.phi_step;
+  const auto steps = static_cast<int>(std::ceil((request.phi_max - request.phi0) / step - 1e-9));
+  for (int k = 1; k <= steps; ++k) {
+    const double phi = std::min(request.phi0 + k * step, request.phi_max);
+    compression.add(driver.relax_at(phi), packing);
+    if (k % 10 == 0 || k == steps)
+      say(fmt::format("fire: compression phi = {:.4f}, E/N = {:.3e}", phi,
+                      compression.trace.states.back().energy_per_particle));
+  }
+
+  RecordedBranch decompression{Trace{"decompression", {}}, {}, {}};
+  decompression.add(compression.trace.states.back(), packing);
+  for (int k = steps - 1; k >= 0; --k) {
+    const double phi = request.phi0 + k * step;
+    decompression.add(driver.relax_at(phi), packing);
+    if (k % 10 == 0)
+      say(fmt::format("fire: decompression phi = {:.4f}, E/N = {:.3e}", phi,
+                      decompression.trace.states.back().energy_per_particle));
+  }
+
+  // Refine phi_J1: bisection between the lowest jammed state of the branch and
+  // the first unjammed one below it.
+  Transitions coarse = locate_transitions(decompression.trace, locator);
+  if (coarse.count > 0) {
+    const std::size_t below = next_lower(decompression.trace, coarse.index_j1);
+    if (below != coarse.index_j1) {
+      say(fmt::format("fire: bisecting phi_J1 in [{:.5f}, {:.5f}]",
+                      decompression.trace.states[below].phi, coarse.phi_j1));
+      driver.bisect(decompression, coarse.index_j1, decompression.trace.states[below].phi,
+                    settings.j1_resolution, rigid);
+    }
+  }
+  // Refine phi_J2 where n_S crosses n_S* above phi_J1.
+  coarse = locate_transitions(decompression.trace, locator);
+  if (coarse.count > 0 && request.composition.n_small > 0) {
+    LocatorOptions any_gap = locator;
+    any_gap.min_gap = 0.0;
+    const Transitions candidate = locate_transitions(decompression.trace, any_gap);
+    if (candidate.index_j2) {
+      const std::size_t upper = *candidate.index_j2;
+      const std::size_t below = next_lower(decompression.trace, upper);
+      if (below != upper && decompression.trace.states[below].phi >= coarse.phi_j1) {
+        say(fmt::format("fire: bisecting phi_J2 in [{:.5f}, {:.5f}]",
+                        decompression.trace.states[below].phi, *candidate.phi_j2));
+        driver.bisect(decompression, upper, decompression.trace.states[below].phi,
+                      settings.j2_resolution, small_jammed);
+      }
+    }
+  }
+
+  out.transitions = locate_transitions(decompression.trace, locator);
+  auto capture = [&](std::size_t index) {
+    driver.restore(decompression, index);
+    NeighbourList list(skin);
+    list.build(packing);
+    FullState s = capture_state(packing, list, law, request.network);
+    s.observables.converged = decompression.trace.states[index].converged;
+    return s;
+  };
+  if (out.transitions.count > 0)
+    out.state_j1 = capture(out.transitions.index_j1);
+  if (out.transitions.index_j2)
+    out.state_j2 = capture(*out.transitions.index_j2);
+
+  out.traces.push_back(std::move(compression.trace));
+  out.traces.push_back(std::move(decompression.trace));
+  out.minimisations = driver.minimisations();
+  out.force_evaluations = driver.landscape().evaluations();
+  out.converged = driver.unconverged() == 0;
+  if (!out.converged)
+    out.warnings.push_back(fmt::format("{} of {} minimisations did not converge",
+                                       driver.unconverged(), driver.minimisations()));
+  if (out.transitions.count == 0)
+    out.warnings.push_back("the packing never jammed on the decompression branch");
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+} // namespace bijam
