@@ -1,0 +1,108 @@
+#include "fire/fire_backend.hpp"
+#include "packing/composition.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+using namespace bijam;
+
+namespace {
+
+RunRequest mixture_50_50(std::size_t n, std::uint64_t seed) {
+  RunRequest r;
+  r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
+  r.seed = seed;
+  r.contact = "harmonic";
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v)
+    s += x;
+  return s / static_cast<double>(v.size());
+}
+
+} // namespace
+
+TEST_CASE("50:50 mixture at N = 256 jams once, near phi = 0.84", "[fire][physics]") {
+  std::vector<double> phis;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const RunResult r = run_fire(mixture_50_50(256, seed), FireSettings{});
+    INFO("seed " << seed << " phi_J1 = " << r.transitions.phi_j1);
+    CHECK(r.converged);
+    CHECK(r.transitions.count == 1);
+    REQUIRE(r.state_j1);
+    // At phi_J1 the packing is rigid: most large disks are in the backbone.
+    CHECK(r.state_j1->observables.n_large > 0.8);
+    CHECK(r.state_j1->observables.energy_per_particle > 1e-16);
+    phis.push_back(r.transitions.phi_j1);
+  }
+  const double m = mean(phis);
+  INFO("mean phi_J1 = " << m);
+  CHECK(m >= 0.83);
+  CHECK(m <= 0.85);
+}
+
+TEST_CASE("phi_J1 is bracketed to the requested resolution", "[fire]") {
+  const RunResult r = run_fire(mixture_50_50(128, 4), FireSettings{});
+  REQUIRE(r.transitions.count >= 1);
+  const Trace* dec = r.trace("decompression");
+  REQUIRE(dec);
+  // The highest unjammed state below phi_J1 lies within the resolution of it.
+  double below = 0.0;
+  for (const auto& s : dec->states)
+    if (s.phi < r.transitions.phi_j1 && s.energy_per_particle <= 1e-16)
+      below = std::max(below, s.phi);
+  CHECK(r.transitions.phi_j1 - below <= FireSettings{}.j1_resolution * 1.0000001);
+  CHECK(r.transitions.phi_j1 - below > 0.0);
+}
+
+TEST_CASE("FIRE and L-BFGS agree on phi_J1, and it is converged in the force tolerance",
+          "[fire][convergence]") {
+  const RunRequest request = mixture_50_50(256, 2);
+  FireSettings fire;
+  FireSettings lbfgs;
+  lbfgs.minimiser = "lbfgs";
+  FireSettings tight;
+  tight.minimisation.force_tolerance = fire.minimisation.force_tolerance / 100.0;
+  const RunResult a = run_fire(request, fire);
+  const RunResult b = run_fire(request, lbfgs);
+  const RunResult c = run_fire(request, tight);
+  INFO("fire " << a.transitions.phi_j1 << " lbfgs " << b.transitions.phi_j1 << " tight "
+               << c.transitions.phi_j1);
+  REQUIRE(a.transitions.count == 1);
+  REQUIRE(b.transitions.count == 1);
+  REQUIRE(c.transitions.count == 1);
+  CHECK(std::abs(a.transitions.phi_j1 - b.transitions.phi_j1) < 1e-4);
+  CHECK(std::abs(a.transitions.phi_j1 - c.transitions.phi_j1) < 1e-5);
+}
+
+TEST_CASE("validation: 50:50 mixture at N = 1024 over 10 seeds", "[fire][validation]") {
+  std::vector<double> phis;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const RunResult r = run_fire(mixture_50_50(1024, seed), FireSettings{});
+    CHECK(r.transitions.count == 1);
+    phis.push_back(r.transitions.phi_j1);
+    WARN("N = 1024 seed " << seed << " phi_J1 = " << r.transitions.phi_j1);
+  }
+  const double m = mean(phis);
+  WARN("mean phi_J1 = " << m);
+  CHECK(m >= 0.836);
+  CHECK(m <= 0.848);
+}
+
+TEST_CASE("validation: delta = 0.15, X_S = 0.1 jams twice", "[fire][validation]") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    RunRequest r;
+    r.composition = composition_from_xs(0.15, 0.1, 1000);
+    r.seed = seed;
+    const RunResult res = run_fire(r, FireSettings{});
+    WARN("seed " << seed << " transitions " << res.transitions.count << " phi_J1 "
+                 << res.transitions.phi_j1 << " phi_J2 " << res.transitions.phi_j2.value_or(0.0));
+    CHECK(res.transitions.count == 2);
+    REQUIRE(res.transitions.phi_j2);
+    CHECK(*res.transitions.phi_j2 - res.transitions.phi_j1 > 0.005);
+  }
+}
