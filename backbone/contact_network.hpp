@@ -3,6 +3,7 @@
 #include "packing/contact_law.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
+#include "packing/pair_forces.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -31,14 +32,23 @@ struct ContactNetwork {
   std::vector<double> overlap;          // alpha of each contact
   std::vector<double> force;            // |F| of each contact
   std::vector<int> z;                   // per-disk coordination over all contacts
-  std::vector<ParticleClass> cls;       // per-disk class under the rule
+  // Per-disk class under the rule. Paper: from z. Pruned: survivors of the
+  // pruning are Backbone and removed disks Rattler (a k-core has no marginal
+  // layer), so cls == Backbone exactly when in_backbone under either rule.
+  std::vector<ParticleClass> cls;
   std::vector<bool> in_backbone;        // per-disk backbone membership under the rule
 };
 
 ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
                                const NetworkOptions& opt = {});
+// The same network, plus the energy, virial, count and largest overlap of every
+// overlapping pair, floor or not, from the same pass over the list: the totals
+// a state's pressure and energy are made of.
+ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                               const NetworkOptions& opt, ForceSummary& all_pairs);
 
-// Iterative removal of disks with fewer than k contacts among the remaining ones.
+// Iterative removal of disks with fewer than k contacts among the remaining ones
+// (the k-core), in O(n + contacts); returns which disks survive.
 std::vector<bool> prune_below(const std::vector<std::uint32_t>& i,
                               const std::vector<std::uint32_t>& j, std::size_t n, int k);
 

@@ -1,0 +1,90 @@
+#include "backbone/transitions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace bijam {
+
+bool is_rigid(const StateObservables &s, const LocatorOptions &opt) {
+  // Comparisons written so that a NaN observable reads as not rigid.
+  switch (opt.criterion) {
+  case RigidityCriterion::Energy:
+    return s.energy_per_particle > opt.energy_threshold;
+  case RigidityCriterion::Pressure:
+    return s.pressure > opt.pressure_threshold;
+  }
+  return false;
+}
+
+namespace {
+
+// The first position from which `persistence` consecutive states all fail
+// `holds`, walking down order from the top; a failing run cut short by the end
+// of the trace counts too, since nothing below it could contradict it.
+// Returns order.size() if there is none.
+template <class Holds>
+std::size_t first_persistent_failure(const std::vector<std::size_t> &order, std::size_t persistence,
+                                     Holds &&holds) {
+  std::size_t run = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (holds(order[k])) {
+      run = 0;
+      continue;
+    }
+    if (++run == persistence)
+      return k + 1 - persistence;
+  }
+  return run > 0 ? order.size() - run : order.size();
+}
+
+} // namespace
+
+Transitions locate_transitions(const Trace &trace, const LocatorOptions &opt) {
+  const auto &states = trace.states;
+  Transitions t;
+
+  // States without a packing fraction cannot be placed on the branch.
+  std::vector<std::size_t> order;
+  order.reserve(states.size());
+  for (std::size_t k = 0; k < states.size(); ++k)
+    if (std::isfinite(states[k].phi))
+      order.push_back(k);
+  // Stable, so that repeated phi keep the order they were recorded in.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return states[a].phi > states[b].phi; });
+  const std::size_t persistence = std::max<std::size_t>(opt.persistence, 1);
+
+  const auto rigid = [&](std::size_t k) { return is_rigid(states[k], opt); };
+  if (order.empty() || !rigid(order.front()))
+    return t;
+
+  // The state above the first persistent non-rigid run is rigid: otherwise the
+  // run would have started one state earlier.
+  const std::size_t end_rigid = first_persistent_failure(order, persistence, rigid);
+  const std::size_t j1 = order[end_rigid - 1];
+  t.count = 1;
+  t.index_j1 = j1;
+  t.phi_j1 = states[j1].phi;
+
+  // NaN reads as "not reached", so a broken sample cannot make the small disks join.
+  const auto ns_reached = [&](std::size_t k) { return states[k].n_small >= opt.ns_threshold; };
+  const std::size_t end_ns = first_persistent_failure(order, persistence, ns_reached);
+  // n_S below n_S* at the top of the branch (always so without small disks), or
+  // never falling below it: either way there is no separate joining of the small disks.
+  if (end_ns == 0 || end_ns == order.size())
+    return t;
+  const std::size_t j2 = order[end_ns - 1];
+  const double phi_j2 = states[j2].phi;
+  // A second transition needs positive evidence at phi_J1, so NaN there rules it out.
+  const bool small_out_at_j1 = states[j1].n_small < opt.ns_threshold;
+  if (small_out_at_j1 && phi_j2 >= t.phi_j1 + opt.min_gap) {
+    t.count = 2;
+    t.phi_j2 = phi_j2;
+    t.index_j2 = j2;
+  }
+  return t;
+}
+
+} // namespace bijam

@@ -1,0 +1,261 @@
+#include "backbone/trace.hpp"
+#include "backbone/transitions.hpp"
+#include "packing/random.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+using namespace bijam;
+
+namespace {
+
+// States on a grid phi_k = 0.80 + k 1e-4 up to 0.90, listed from high to low phi
+// as along a decompression. Transitions are put between grid points, so the
+// expected phi is the grid point just above them.
+constexpr double phi_lo = 0.80, dphi = 1e-4;
+constexpr int grid = 1001;
+
+double grid_phi(int k) {
+  return phi_lo + k * dphi;
+}
+// The lowest grid point above phi.
+int grid_above(double phi) {
+  return static_cast<int>(std::ceil((phi - phi_lo) / dphi));
+}
+
+struct Profile {
+  double phi_c1 = 0.84005; // rigidity and n_L jump
+  double phi_c2 = 0.84005; // n_S rises past n_S*
+  double ns_low = 0.05;    // n_S between phi_c1 and phi_c2
+  double ns_high = 0.9;    // n_S above phi_c2
+};
+
+StateObservables sample(double phi, const Profile &pr) {
+  StateObservables s;
+  s.phi = phi;
+  const bool jammed = phi > pr.phi_c1;
+  const double e = phi - pr.phi_c1;
+  s.energy_per_particle = jammed ? 1e-3 * e * e : 1e-20;
+  s.pressure = jammed ? 0.1 * e : 1e-9;
+  s.n_large = jammed ? 0.95 : 0.0;
+  s.n_small = !jammed ? 0.0 : (phi > pr.phi_c2 ? pr.ns_high : pr.ns_low);
+  return s;
+}
+
+Trace decompression(const Profile &pr) {
+  Trace t{"decompression", {}};
+  for (int k = grid - 1; k >= 0; --k)
+    t.states.push_back(sample(grid_phi(k), pr));
+  return t;
+}
+
+// Where grid point k sits in a trace built by decompression().
+std::size_t index_of(int k) {
+  return static_cast<std::size_t>(grid - 1 - k);
+}
+
+} // namespace
+
+TEST_CASE("is_rigid follows the chosen criterion and reads NaN as not rigid", "[transitions]") {
+  StateObservables s;
+  LocatorOptions energy, pressure;
+  pressure.criterion = RigidityCriterion::Pressure;
+  s.energy_per_particle = 2e-16;
+  s.pressure = 0.0;
+  CHECK(is_rigid(s, energy));
+  CHECK_FALSE(is_rigid(s, pressure));
+  s.energy_per_particle = 1e-16;
+  s.pressure = 2e-6;
+  CHECK_FALSE(is_rigid(s, energy));
+  CHECK(is_rigid(s, pressure));
+  s.energy_per_particle = std::numeric_limits<double>::quiet_NaN();
+  s.pressure = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(is_rigid(s, energy));
+  CHECK_FALSE(is_rigid(s, pressure));
+}
+
+TEST_CASE("one jump of rigidity, n_L and n_S together: one transition", "[transitions]") {
+  const Profile pr;
+  const Trace t = decompression(pr);
+  for (RigidityCriterion c : {RigidityCriterion::Energy, RigidityCriterion::Pressure}) {
+    LocatorOptions opt;
+    opt.criterion = c;
+    const Transitions tr = locate_transitions(t, opt);
+    CHECK(tr.count == 1);
+    CHECK(tr.index_j1 == index_of(grid_above(pr.phi_c1)));
+    CHECK(tr.phi_j1 == t.states[tr.index_j1].phi);
+    CHECK(tr.phi_j1 == Approx(0.8401).margin(1e-12));
+    CHECK_FALSE(tr.phi_j2.has_value());
+    CHECK_FALSE(tr.index_j2.has_value());
+  }
+}
+
+TEST_CASE("n_L jumps first, n_S passes n_S* well above: two transitions", "[transitions]") {
+  Profile pr;
+  pr.phi_c1 = 0.82005;
+  pr.phi_c2 = 0.85005;
+  const Trace t = decompression(pr);
+  const Transitions tr = locate_transitions(t, {});
+  REQUIRE(tr.count == 2);
+  CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
+  CHECK(tr.index_j1 == index_of(grid_above(pr.phi_c1)));
+  REQUIRE(tr.phi_j2.has_value());
+  REQUIRE(tr.index_j2.has_value());
+  CHECK(*tr.phi_j2 == Approx(0.8501).margin(1e-12));
+  CHECK(*tr.index_j2 == index_of(grid_above(pr.phi_c2)));
+  CHECK(t.states[*tr.index_j2].phi == *tr.phi_j2);
+
+  SECTION("a threshold the small disks never reach leaves one transition") {
+    LocatorOptions opt;
+    opt.ns_threshold = 0.95;
+    CHECK(locate_transitions(t, opt).count == 1);
+  }
+  SECTION("n_S already above n_S* at phi_J1 leaves one transition") {
+    LocatorOptions opt;
+    opt.ns_threshold = 0.04;
+    const Transitions one = locate_transitions(t, opt);
+    CHECK(one.count == 1);
+    CHECK(one.phi_j1 == tr.phi_j1);
+  }
+}
+
+TEST_CASE("n_S passing n_S* closer to phi_J1 than min_gap: one transition", "[transitions]") {
+  Profile pr;
+  pr.phi_c1 = 0.82005;
+  pr.phi_c2 = 0.82055; // phi_J2 - phi_J1 = 5e-4 < 1e-3
+  const Trace t = decompression(pr);
+  const Transitions tr = locate_transitions(t, {});
+  CHECK(tr.count == 1);
+  CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
+  CHECK_FALSE(tr.phi_j2.has_value());
+
+  LocatorOptions narrow;
+  narrow.min_gap = 4e-4;
+  const Transitions two = locate_transitions(t, narrow);
+  CHECK(two.count == 2);
+  CHECK(*two.phi_j2 == Approx(0.8206).margin(1e-12));
+}
+
+TEST_CASE("noise: persistence rides over isolated spikes, dips and n_S outliers", "[transitions]") {
+  Profile pr;
+  pr.phi_c1 = 0.82005;
+  pr.phi_c2 = 0.85005;
+  Trace t = decompression(pr);
+  // n_S scattered by up to 0.25 on each side of n_S* = 0.6, never across it...
+  Rng rng(2024);
+  for (auto &s : t.states)
+    if (s.n_small > 0.0)
+      s.n_small = s.phi > pr.phi_c2 ? rng.uniform(0.62, 0.9) : rng.uniform(0.1, 0.58);
+  // ...except for single outliers on each side, and single-state pressure
+  // spikes in the unjammed part and a dip to zero in the jammed part.
+  auto at = [&](double phi) -> StateObservables & { return t.states[index_of(grid_above(phi))]; };
+  at(0.87005).n_small = 0.3;
+  at(0.83505).n_small = 0.7;
+  at(0.81005).pressure = 0.5;
+  at(0.80505).pressure = 0.5;
+  at(0.83005).pressure = 0.0;
+
+  LocatorOptions opt;
+  opt.criterion = RigidityCriterion::Pressure;
+  opt.persistence = 3;
+  const Transitions tr = locate_transitions(t, opt);
+  REQUIRE(tr.count == 2);
+  CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
+  CHECK(*tr.phi_j2 == Approx(0.8501).margin(1e-12));
+
+  // Without persistence the dip and the high outlier are taken at their word:
+  // each ends its stretch one grid point above itself.
+  opt.persistence = 1;
+  const Transitions naive = locate_transitions(t, opt);
+  CHECK(naive.phi_j1 == Approx(0.8302).margin(1e-12));
+  CHECK(*naive.phi_j2 == Approx(0.8702).margin(1e-12));
+}
+
+TEST_CASE("the order of the states does not matter", "[transitions]") {
+  Profile pr;
+  pr.phi_c1 = 0.82005;
+  pr.phi_c2 = 0.85005;
+  Trace t = decompression(pr);
+  const Transitions sorted = locate_transitions(t, {});
+
+  // Fisher-Yates with bijam's own generator, so the shuffle is the same everywhere.
+  Rng rng(99);
+  for (std::size_t k = t.states.size() - 1; k > 0; --k)
+    std::swap(t.states[k], t.states[static_cast<std::size_t>(rng.next() % (k + 1))]);
+  const Transitions shuffled = locate_transitions(t, {});
+  REQUIRE(shuffled.count == 2);
+  CHECK(shuffled.phi_j1 == sorted.phi_j1);
+  CHECK(*shuffled.phi_j2 == *sorted.phi_j2);
+  CHECK(t.states[shuffled.index_j1].phi == shuffled.phi_j1);
+  CHECK(t.states[*shuffled.index_j2].phi == *shuffled.phi_j2);
+
+  // A compression branch, listed from low to high phi, reads the same.
+  std::sort(t.states.begin(), t.states.end(),
+            [](const StateObservables &a, const StateObservables &b) { return a.phi < b.phi; });
+  const Transitions ascending = locate_transitions(t, {});
+  CHECK(ascending.phi_j1 == sorted.phi_j1);
+  CHECK(ascending.index_j1 == static_cast<std::size_t>(grid_above(pr.phi_c1)));
+}
+
+TEST_CASE("never jammed, empty, single-species and NaN traces", "[transitions]") {
+  SECTION("never jammed") {
+    Profile pr;
+    pr.phi_c1 = 0.95;
+    pr.phi_c2 = 0.95;
+    const Transitions tr = locate_transitions(decompression(pr), {});
+    CHECK(tr.count == 0);
+    CHECK_FALSE(tr.phi_j2.has_value());
+  }
+  SECTION("unjammed at the top although rigid further down") {
+    Profile pr;
+    Trace t = decompression(pr);
+    t.states.front().energy_per_particle = 0.0;
+    CHECK(locate_transitions(t, {}).count == 0);
+  }
+  SECTION("empty") {
+    CHECK(locate_transitions(Trace{}, {}).count == 0);
+  }
+  SECTION("jammed all the way down") {
+    Profile pr;
+    pr.phi_c1 = 0.7;
+    pr.phi_c2 = 0.7;
+    const Transitions tr = locate_transitions(decompression(pr), {});
+    CHECK(tr.count == 1);
+    CHECK(tr.phi_j1 == Approx(phi_lo).margin(1e-12));
+  }
+  SECTION("no small disks: n_S = 0 throughout, never a second transition") {
+    Profile pr;
+    pr.phi_c1 = 0.82005;
+    pr.phi_c2 = 0.85005;
+    pr.ns_low = 0.0;
+    pr.ns_high = 0.0;
+    const Transitions tr = locate_transitions(decompression(pr), {});
+    CHECK(tr.count == 1);
+    CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
+  }
+  SECTION("NaN samples") {
+    Profile pr;
+    pr.phi_c1 = 0.82005;
+    pr.phi_c2 = 0.85005;
+    Trace t = decompression(pr);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    StateObservables broken = t.states.front();
+    broken.phi = nan;
+    t.states.insert(t.states.begin() + 10, broken);
+    // A NaN n_S above phi_J2 breaks the n_S run only where it stands,
+    // and a NaN energy in the unjammed part is simply not rigid.
+    t.states[index_of(grid_above(0.87005)) + 1].n_small = nan;
+    t.states[index_of(grid_above(0.81005)) + 1].energy_per_particle = nan;
+    LocatorOptions opt;
+    opt.persistence = 2;
+    const Transitions tr = locate_transitions(t, opt);
+    REQUIRE(tr.count == 2);
+    CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
+    CHECK(*tr.phi_j2 == Approx(0.8501).margin(1e-12));
+    CHECK(std::isfinite(t.states[tr.index_j1].phi));
+  }
+}
