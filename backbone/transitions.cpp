@@ -18,6 +18,10 @@ bool is_rigid(const StateObservables &s, const LocatorOptions &opt) {
   return false;
 }
 
+double small_fraction_for_threshold(const StateObservables &s, const LocatorOptions &opt) {
+  return opt.ns_of_all ? s.n_small_of_all : s.n_small;
+}
+
 namespace {
 
 // The first position from which `persistence` consecutive states all fail
@@ -69,7 +73,7 @@ Transitions locate_transitions(const Trace &trace, const LocatorOptions &opt) {
   t.phi_j1 = states[j1].phi;
 
   // NaN reads as "not reached", so a broken sample cannot make the small disks join.
-  const auto ns_reached = [&](std::size_t k) { return states[k].n_small >= opt.ns_threshold; };
+  const auto ns_reached = [&](std::size_t k) { return small_fraction_for_threshold(states[k], opt) >= opt.ns_threshold; };
   const std::size_t end_ns = first_persistent_failure(order, persistence, ns_reached);
   // n_S below n_S* at the top of the branch (always so without small disks), or
   // never falling below it: either way there is no separate joining of the small disks.
@@ -78,7 +82,7 @@ Transitions locate_transitions(const Trace &trace, const LocatorOptions &opt) {
   const std::size_t j2 = order[end_ns - 1];
   const double phi_j2 = states[j2].phi;
   // A second transition needs positive evidence at phi_J1, so NaN there rules it out.
-  const bool small_out_at_j1 = states[j1].n_small < opt.ns_threshold;
+  const bool small_out_at_j1 = small_fraction_for_threshold(states[j1], opt) < opt.ns_threshold;
   if (small_out_at_j1 && phi_j2 >= t.phi_j1 + opt.min_gap) {
     t.count = 2;
     t.phi_j2 = phi_j2;

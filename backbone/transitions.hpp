@@ -16,7 +16,11 @@ struct LocatorOptions {
   RigidityCriterion criterion = RigidityCriterion::Energy;
   double energy_threshold = 1e-16; // per particle, reduced units
   double pressure_threshold = 1e-6;
-  double ns_threshold = 0.6; // n_S* (per-species fraction N_S^c / N_S)
+  double ns_threshold = 0.6; // n_S*
+  // Which n_S the threshold is compared with: the paper defines n_S = N_S^c / N
+  // for this criterion (Supplemental Sec. II), so that is the default; the
+  // per-species N_S^c / N_S is the alternative.
+  bool ns_of_all = true;
   // phi_J2 must lie at least this far above phi_J1 to count as a second transition.
   double min_gap = 1e-3;
   // A branch counts as unjammed only after this many consecutive unjammed states,
@@ -33,6 +37,8 @@ struct Transitions {
 };
 
 bool is_rigid(const StateObservables& s, const LocatorOptions& opt);
+// The n_S that opt.ns_threshold applies to.
+double small_fraction_for_threshold(const StateObservables& s, const LocatorOptions& opt);
 
 // Locates phi_J1 and phi_J2 on a trace (any order of states; read from high phi
 // down, as along a decompression): phi_J1 is the lowest phi of the rigid stretch

@@ -78,6 +78,7 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   p.set("rigidity_criterion", std::string("energy"));
   p.set("energy_threshold", r.locator.energy_threshold);
   p.set("ns_threshold", r.locator.ns_threshold);
+  p.set("ns_normalisation", std::string(r.locator.ns_of_all ? "all" : "species"));
   p.set("j2_min_gap", r.locator.min_gap);
   p.set("persistence", static_cast<std::int64_t>(r.locator.persistence));
 }
@@ -115,7 +116,7 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   locator.criterion = RigidityCriterion::Energy;
   auto rigid = [&](const StateObservables& s) { return is_rigid(s, locator); };
   auto small_jammed = [&](const StateObservables& s) {
-    return rigid(s) && s.n_small >= locator.ns_threshold;
+    return rigid(s) && small_fraction_for_threshold(s, locator) >= locator.ns_threshold;
   };
   auto say = [&](const std::string& line) {
     if (request.progress)

@@ -53,6 +53,13 @@ Trace decompression(const Profile &pr) {
   return t;
 }
 
+// These traces set the per-species n_S; the paper's N_S^c / N is tested on its own.
+LocatorOptions per_species() {
+  LocatorOptions o;
+  o.ns_of_all = false;
+  return o;
+}
+
 // Where grid point k sits in a trace built by decompression().
 std::size_t index_of(int k) {
   return static_cast<std::size_t>(grid - 1 - k);
@@ -82,7 +89,7 @@ TEST_CASE("one jump of rigidity, n_L and n_S together: one transition", "[transi
   const Profile pr;
   const Trace t = decompression(pr);
   for (RigidityCriterion c : {RigidityCriterion::Energy, RigidityCriterion::Pressure}) {
-    LocatorOptions opt;
+    LocatorOptions opt = per_species();
     opt.criterion = c;
     const Transitions tr = locate_transitions(t, opt);
     CHECK(tr.count == 1);
@@ -110,12 +117,12 @@ TEST_CASE("n_L jumps first, n_S passes n_S* well above: two transitions", "[tran
   CHECK(t.states[*tr.index_j2].phi == *tr.phi_j2);
 
   SECTION("a threshold the small disks never reach leaves one transition") {
-    LocatorOptions opt;
+    LocatorOptions opt = per_species();
     opt.ns_threshold = 0.95;
     CHECK(locate_transitions(t, opt).count == 1);
   }
   SECTION("n_S already above n_S* at phi_J1 leaves one transition") {
-    LocatorOptions opt;
+    LocatorOptions opt = per_species();
     opt.ns_threshold = 0.04;
     const Transitions one = locate_transitions(t, opt);
     CHECK(one.count == 1);
@@ -133,7 +140,7 @@ TEST_CASE("n_S passing n_S* closer to phi_J1 than min_gap: one transition", "[tr
   CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
   CHECK_FALSE(tr.phi_j2.has_value());
 
-  LocatorOptions narrow;
+  LocatorOptions narrow = per_species();
   narrow.min_gap = 4e-4;
   const Transitions two = locate_transitions(t, narrow);
   CHECK(two.count == 2);
@@ -159,7 +166,7 @@ TEST_CASE("noise: persistence rides over isolated spikes, dips and n_S outliers"
   at(0.80505).pressure = 0.5;
   at(0.83005).pressure = 0.0;
 
-  LocatorOptions opt;
+  LocatorOptions opt = per_species();
   opt.criterion = RigidityCriterion::Pressure;
   opt.persistence = 3;
   const Transitions tr = locate_transitions(t, opt);
@@ -250,7 +257,7 @@ TEST_CASE("never jammed, empty, single-species and NaN traces", "[transitions]")
     // and a NaN energy in the unjammed part is simply not rigid.
     t.states[index_of(grid_above(0.87005)) + 1].n_small = nan;
     t.states[index_of(grid_above(0.81005)) + 1].energy_per_particle = nan;
-    LocatorOptions opt;
+    LocatorOptions opt = per_species();
     opt.persistence = 2;
     const Transitions tr = locate_transitions(t, opt);
     REQUIRE(tr.count == 2);
@@ -258,4 +265,31 @@ TEST_CASE("never jammed, empty, single-species and NaN traces", "[transitions]")
     CHECK(*tr.phi_j2 == Approx(0.8501).margin(1e-12));
     CHECK(std::isfinite(t.states[tr.index_j1].phi));
   }
+}
+
+TEST_CASE("the n_S threshold applies to N_S^c / N by default, as in the paper", "[transitions]") {
+  Trace t;
+  // A rigid branch from 0.90 down to 0.84 where 90 % of the small disks, which are
+  // half of all disks, are jammed above 0.86: N_S^c / N = 0.45 never reaches 0.6.
+  for (int k = 0; k <= 60; ++k) {
+    StateObservables s;
+    s.phi = 0.90 - 0.001 * k;
+    s.energy_per_particle = s.phi >= 0.84 ? 1e-10 : 0.0;
+    s.n_small = s.phi > 0.86 ? 0.9 : 0.2;
+    s.n_small_of_all = 0.5 * s.n_small;
+    t.states.push_back(s);
+  }
+  for (int k = 1; k <= 5; ++k) {
+    StateObservables s;
+    s.phi = 0.84 - 0.001 * k;
+    t.states.push_back(s);
+  }
+  CHECK(locate_transitions(t, LocatorOptions{}).count == 1);
+  const Transitions species = locate_transitions(t, per_species());
+  CHECK(species.count == 2);
+  REQUIRE(species.phi_j2);
+  CHECK(*species.phi_j2 == Approx(0.861));
+  LocatorOptions lower;
+  lower.ns_threshold = 0.4;
+  CHECK(locate_transitions(t, lower).count == 2);
 }
