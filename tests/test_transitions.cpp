@@ -106,7 +106,7 @@ TEST_CASE("n_L jumps first, n_S passes n_S* well above: two transitions", "[tran
   pr.phi_c1 = 0.82005;
   pr.phi_c2 = 0.85005;
   const Trace t = decompression(pr);
-  const Transitions tr = locate_transitions(t, {});
+  const Transitions tr = locate_transitions(t, per_species());
   REQUIRE(tr.count == 2);
   CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
   CHECK(tr.index_j1 == index_of(grid_above(pr.phi_c1)));
@@ -135,7 +135,7 @@ TEST_CASE("n_S passing n_S* closer to phi_J1 than min_gap: one transition", "[tr
   pr.phi_c1 = 0.82005;
   pr.phi_c2 = 0.82055; // phi_J2 - phi_J1 = 5e-4 < 1e-3
   const Trace t = decompression(pr);
-  const Transitions tr = locate_transitions(t, {});
+  const Transitions tr = locate_transitions(t, per_species());
   CHECK(tr.count == 1);
   CHECK(tr.phi_j1 == Approx(0.8201).margin(1e-12));
   CHECK_FALSE(tr.phi_j2.has_value());
@@ -187,13 +187,13 @@ TEST_CASE("the order of the states does not matter", "[transitions]") {
   pr.phi_c1 = 0.82005;
   pr.phi_c2 = 0.85005;
   Trace t = decompression(pr);
-  const Transitions sorted = locate_transitions(t, {});
+  const Transitions sorted = locate_transitions(t, per_species());
 
   // Fisher-Yates with bijam's own generator, so the shuffle is the same everywhere.
   Rng rng(99);
   for (std::size_t k = t.states.size() - 1; k > 0; --k)
     std::swap(t.states[k], t.states[static_cast<std::size_t>(rng.next() % (k + 1))]);
-  const Transitions shuffled = locate_transitions(t, {});
+  const Transitions shuffled = locate_transitions(t, per_species());
   REQUIRE(shuffled.count == 2);
   CHECK(shuffled.phi_j1 == sorted.phi_j1);
   CHECK(*shuffled.phi_j2 == *sorted.phi_j2);
@@ -203,7 +203,7 @@ TEST_CASE("the order of the states does not matter", "[transitions]") {
   // A compression branch, listed from low to high phi, reads the same.
   std::sort(t.states.begin(), t.states.end(),
             [](const StateObservables &a, const StateObservables &b) { return a.phi < b.phi; });
-  const Transitions ascending = locate_transitions(t, {});
+  const Transitions ascending = locate_transitions(t, per_species());
   CHECK(ascending.phi_j1 == sorted.phi_j1);
   CHECK(ascending.index_j1 == static_cast<std::size_t>(grid_above(pr.phi_c1)));
 }
@@ -221,7 +221,7 @@ TEST_CASE("never jammed, empty, single-species and NaN traces", "[transitions]")
     Profile pr;
     Trace t = decompression(pr);
     t.states.front().energy_per_particle = 0.0;
-    CHECK(locate_transitions(t, {}).count == 0);
+    CHECK(locate_transitions(t, per_species()).count == 0);
   }
   SECTION("empty") {
     CHECK(locate_transitions(Trace{}, {}).count == 0);
