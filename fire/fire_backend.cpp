@@ -54,6 +54,8 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   p.set("contact", out.contact);
   p.set(out.contact == "hertz" ? "E_star" : "k", law_constant(law));
   p.set("minimiser", s.minimiser);
+  p.set("decompression_minimiser",
+        s.decompression_minimiser.empty() ? s.minimiser : s.decompression_minimiser);
   p.set("seed", static_cast<std::int64_t>(r.seed));
   p.set("delta", r.composition.delta);
   p.set("xs_requested", r.composition.xs_requested);
@@ -90,6 +92,9 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const ContactLaw law = contact_law_from_name(request.contact);
   auto minimiser = make_minimiser(settings.minimiser);
+  auto decompression_minimiser = settings.decompression_minimiser.empty()
+                                     ? nullptr
+                                     : make_minimiser(settings.decompression_minimiser);
 
   Packing packing = request.initial ? *request.initial
                                     : random_packing(request.composition, request.phi_init,
@@ -125,6 +130,12 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
 
   QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), settings.minimisation,
                            request.network);
+  driver.on_unconverged = [&](double phi, const MinimiserReport& report) {
+    say(fmt::format("fire: minimisation at phi = {:.6f} did not converge: {} (E/N = {:.3e}, "
+                    "max |F| = {:.3e})",
+                    phi, report.status, report.energy / static_cast<double>(packing.size()),
+                    report.max_force));
+  };
   driver.relax_at(request.phi_init);
   const StateObservables start_state = driver.relax_at(request.phi0);
 
@@ -140,6 +151,8 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
                       compression.trace.states.back().energy_per_particle));
   }
 
+  if (decompression_minimiser)
+    driver.use_minimiser(std::move(decompression_minimiser));
   RecordedBranch decompression{Trace{"decompression", {}}, {}, {}};
   decompression.add(compression.trace.states.back(), packing);
   for (int k = steps - 1; k >= 0; --k) {

@@ -10,6 +10,10 @@ namespace bijam {
 
 struct FireSettings {
   std::string minimiser = "fire";
+  // Minimiser of the decompression branch and the bisections; empty: the same.
+  // The decompression from one jammed state is what phi_J is read from, so
+  // swapping only this one checks that phi_J does not depend on the minimiser.
+  std::string decompression_minimiser;
   MinimiserSettings minimisation;
   double phi_step = 0.005;      // coarse step of the compression and decompression branches
   double j1_resolution = 1e-5;  // bracket width on phi_J1 after bisection

@@ -18,8 +18,11 @@ StateObservables QuasiStaticDriver::relax_at(double phi) {
   packing_->set_phi(phi);
   const MinimiserReport report = minimiser_->minimise(landscape_, settings_);
   ++minimisations_;
-  if (!report.converged)
+  if (!report.converged) {
     ++unconverged_;
+    if (on_unconverged)
+      on_unconverged(phi, report);
+  }
   landscape_.neighbours().update(*packing_);
   StateObservables s = observe_state(*packing_, landscape_.neighbours(), landscape_.law(), network_);
   s.converged = report.converged;

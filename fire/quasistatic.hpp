@@ -45,11 +45,19 @@ public:
                      const std::function<bool(const StateObservables&)>& holds);
 
   void restore(const RecordedBranch& branch, std::size_t index);
+  // Swaps the minimiser, returning the previous one.
+  std::unique_ptr<Minimiser> use_minimiser(std::unique_ptr<Minimiser> m) {
+    std::swap(m, minimiser_);
+    return m;
+  }
 
   Packing& packing() { return *packing_; }
   EnergyLandscape& landscape() { return landscape_; }
   std::size_t minimisations() const { return minimisations_; }
   std::size_t unconverged() const { return unconverged_; }
+
+  // Told about every minimisation that stops short of its criterion.
+  std::function<void(double phi, const MinimiserReport&)> on_unconverged;
 
 private:
   Packing* packing_;

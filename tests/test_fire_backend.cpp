@@ -61,10 +61,15 @@ TEST_CASE("phi_J1 is bracketed to the requested resolution", "[fire]") {
 
 TEST_CASE("FIRE and L-BFGS agree on phi_J1, and it is converged in the force tolerance",
           "[fire][convergence]") {
+  // Below jamming every overlap-free configuration is a minimum, so two minimisers
+  // compressing the same disks stop at different ones and jam in different states
+  // (their phi_J1 differ by about the seed-to-seed spread, 1e-3 at N = 256). The
+  // claim that can hold, and the one phi_J rests on, is that decompressing one
+  // jammed configuration gives the same phi_J1 whichever minimiser follows it.
   const RunRequest request = mixture_50_50(256, 2);
   FireSettings fire;
   FireSettings lbfgs;
-  lbfgs.minimiser = "lbfgs";
+  lbfgs.decompression_minimiser = "lbfgs";
   FireSettings tight;
   tight.minimisation.force_tolerance = fire.minimisation.force_tolerance / 100.0;
   const RunResult a = run_fire(request, fire);
