@@ -1,0 +1,493 @@
+#include "backbone/run_record.hpp"
+
+#include "packing/error.hpp"
+#include "packing/version.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace bijam {
+
+namespace {
+
+using hdf5::Group;
+
+// One table of the StateObservables fields, so traces (columns) and states
+// (attributes) use the same names and nothing is forgotten on either side.
+struct DoubleField {
+  const char* name;
+  double StateObservables::*member;
+};
+
+constexpr DoubleField double_fields[] = {
+    {"phi", &StateObservables::phi},
+    {"pressure", &StateObservables::pressure},
+    {"energy_per_particle", &StateObservables::energy_per_particle},
+    {"kinetic_per_particle", &StateObservables::kinetic_per_particle},
+    {"z_mean", &StateObservables::z_mean},
+    {"z_backbone", &StateObservables::z_backbone},
+    {"n_large", &StateObservables::n_large},
+    {"n_small", &StateObservables::n_small},
+    {"n_large_of_all", &StateObservables::n_large_of_all},
+    {"n_small_of_all", &StateObservables::n_small_of_all},
+    {"mean_overlap", &StateObservables::mean_overlap},
+    {"max_overlap", &StateObservables::max_overlap},
+    {"rattler_fraction", &StateObservables::rattler_fraction},
+};
+constexpr const char* contacts_field = "contacts";
+constexpr const char* converged_field = "converged";
+
+std::int64_t as_int64(std::size_t n) {
+  return static_cast<std::int64_t>(n);
+}
+
+std::size_t as_size(std::int64_t n, const std::string& what) {
+  if (n < 0)
+    throw hdf5::Error(fmt::format("{} is negative ({})", what, n));
+  return static_cast<std::size_t>(n);
+}
+
+void check_branch_name(const std::string& branch) {
+  if (branch.empty() || branch == "." || branch.find('/') != std::string::npos)
+    throw hdf5::Error(fmt::format(
+        "cannot store trace '{}': a branch name must be non-empty, not '.', and hold no '/'",
+        branch));
+}
+
+void write_parameter(Group& g, const std::string& key, const ParameterValue& v) {
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>)
+          g.set_bool(key, x);
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          g.set_int64(key, x);
+        else if constexpr (std::is_same_v<T, double>)
+          g.set_double(key, x);
+        else
+          g.set_string(key, x);
+      },
+      v);
+}
+
+ParameterValue read_parameter(const Group& g, const std::string& key) {
+  switch (g.attribute_kind(key)) {
+  case hdf5::AttributeKind::Bool:
+    return g.get_bool(key);
+  case hdf5::AttributeKind::Int64:
+    return g.get_int64(key);
+  case hdf5::AttributeKind::UInt64:
+    return static_cast<std::int64_t>(g.get_uint64(key));
+  case hdf5::AttributeKind::Double:
+    return g.get_double(key);
+  case hdf5::AttributeKind::String:
+    return g.get_string(key);
+  case hdf5::AttributeKind::Other:
+    break;
+  }
+  throw hdf5::Error(
+      fmt::format("parameter '{}' of {} has a type bijam does not store", key, g.path()));
+}
+
+void write_trace(Group& traces, const Trace& t) {
+  check_branch_name(t.branch);
+  if (traces.has(t.branch))
+    throw hdf5::Error(fmt::format("cannot store two traces of branch '{}'", t.branch));
+  Group g = traces.create_group(t.branch);
+  std::vector<double> column(t.states.size());
+  for (const DoubleField& f : double_fields) {
+    for (std::size_t k = 0; k < t.states.size(); ++k)
+      column[k] = t.states[k].*f.member;
+    g.write_doubles(f.name, column);
+  }
+  std::vector<std::int64_t> contacts(t.states.size());
+  std::vector<std::uint8_t> converged(t.states.size());
+  for (std::size_t k = 0; k < t.states.size(); ++k) {
+    contacts[k] = as_int64(t.states[k].contacts);
+    converged[k] = t.states[k].converged ? 1 : 0;
+  }
+  g.write_int64s(contacts_field, contacts);
+  g.write_uint8s(converged_field, converged);
+}
+
+Trace read_trace(const Group& traces, const std::string& branch) {
+  const Group g = traces.open_group(branch);
+  Trace t;
+  t.branch = branch;
+  std::size_t n = 0;
+  bool first = true;
+  auto check_length = [&](std::size_t len, const char* name) {
+    if (first) {
+      n = len;
+      t.states.resize(n);
+      first = false;
+    } else if (len != n) {
+      throw hdf5::Error(
+          fmt::format("column {} of {} has {} rows, the others {}", name, g.path(), len, n));
+    }
+  };
+  for (const DoubleField& f : double_fields) {
+    const std::vector<double> column = g.read_doubles(f.name);
+    check_length(column.size(), f.name);
+    for (std::size_t k = 0; k < n; ++k)
+      t.states[k].*f.member = column[k];
+  }
+  const std::vector<std::int64_t> contacts = g.read_int64s(contacts_field);
+  check_length(contacts.size(), contacts_field);
+  const std::vector<std::uint8_t> converged = g.read_uint8s(converged_field);
+  check_length(converged.size(), converged_field);
+  for (std::size_t k = 0; k < n; ++k) {
+    t.states[k].contacts = as_size(contacts[k], "a contact count");
+    t.states[k].converged = converged[k] != 0;
+  }
+  return t;
+}
+
+void write_observables(Group& g, const StateObservables& s) {
+  for (const DoubleField& f : double_fields)
+    g.set_double(f.name, s.*f.member);
+  g.set_int64(contacts_field, as_int64(s.contacts));
+  g.set_bool(converged_field, s.converged);
+}
+
+StateObservables read_observables(const Group& g) {
+  StateObservables s;
+  for (const DoubleField& f : double_fields)
+    s.*f.member = g.get_double(f.name);
+  s.contacts = as_size(g.get_int64(contacts_field), "a contact count");
+  s.converged = g.get_bool(converged_field);
+  return s;
+}
+
+void write_state(Group& states, const std::string& name, const FullState& s) {
+  const std::size_t n = s.packing.size();
+  if (s.packing.pos.size() != 2 * n || s.packing.species.size() != n || s.z.size() != n ||
+      s.cls.size() != n)
+    throw hdf5::Error(fmt::format("cannot store state {}: its per-disk arrays differ in length "
+                                  "(radii {}, positions {}, species {}, z {}, class {})",
+                                  name, n, s.packing.pos.size(), s.packing.species.size(),
+                                  s.z.size(), s.cls.size()));
+  Group g = states.create_group(name);
+  g.set_double("box", s.packing.box);
+  write_observables(g, s.observables);
+  g.set_string("species_codes", "0 large, 1 small");
+  g.set_string("class_codes", "0 rattler, 1 marginal, 2 backbone");
+  g.write_matrix("positions", s.packing.pos, n, 2);
+  g.write_doubles("radii", s.packing.radius);
+  std::vector<std::uint8_t> species(n), cls(n);
+  std::vector<std::int64_t> z(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    species[k] = static_cast<std::uint8_t>(s.packing.species[k]);
+    cls[k] = static_cast<std::uint8_t>(s.cls[k]);
+    z[k] = s.z[k];
+  }
+  g.write_uint8s("species", species);
+  g.write_int64s("z", z);
+  g.write_uint8s("class", cls);
+}
+
+FullState read_state(const Group& states, const std::string& name) {
+  const Group g = states.open_group(name);
+  FullState s;
+  s.packing.box = g.get_double("box");
+  s.observables = read_observables(g);
+  const hdf5::Matrix pos = g.read_matrix("positions");
+  s.packing.radius = g.read_doubles("radii");
+  const std::size_t n = s.packing.radius.size();
+  if (pos.cols != 2 || pos.rows != n)
+    throw hdf5::Error(
+        fmt::format("{}/positions is {} x {}, expected {} x 2", g.path(), pos.rows, pos.cols, n));
+  s.packing.pos = pos.data;
+  const std::vector<std::uint8_t> species = g.read_uint8s("species");
+  const std::vector<std::int64_t> z = g.read_int64s("z");
+  const std::vector<std::uint8_t> cls = g.read_uint8s("class");
+  if (species.size() != n || z.size() != n || cls.size() != n)
+    throw hdf5::Error(fmt::format("the per-disk datasets of {} differ in length", g.path()));
+  s.packing.species.resize(n);
+  s.z.resize(n);
+  s.cls.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (species[k] > 1)
+      throw hdf5::Error(fmt::format("{}/species holds code {}", g.path(), species[k]));
+    if (cls[k] > 2)
+      throw hdf5::Error(fmt::format("{}/class holds code {}", g.path(), cls[k]));
+    s.packing.species[k] = static_cast<Species>(species[k]);
+    s.cls[k] = static_cast<ParticleClass>(cls[k]);
+    s.z[k] = static_cast<int>(z[k]);
+  }
+  return s;
+}
+
+std::string join_warnings(const std::vector<std::string>& w) {
+  std::string out;
+  for (const auto& s : w) {
+    if (!out.empty())
+      out += "; ";
+    out += s;
+  }
+  return out;
+}
+
+SummaryValue number(double x) {
+  if (!std::isfinite(x))
+    return std::nullopt;
+  return ParameterValue(x);
+}
+
+SummaryValue count(std::size_t n) {
+  return ParameterValue(static_cast<std::int64_t>(n));
+}
+
+} // namespace
+
+// ---- write / read -------------------------------------------------------------
+
+void write_run(Group& root, const RunResult& r) {
+  root.set_string("program", result_program);
+  root.set_string("version", bijam::version);
+  root.set_int64("schema_version", result_schema);
+  root.set_string("backend", r.backend);
+  root.set_string("contact", r.contact);
+  root.set_string("minimiser", r.minimiser);
+  root.set_uint64("seed", r.seed);
+  const Composition& c = r.composition;
+  root.set_double("delta", c.delta);
+  root.set_double("xs_requested", c.xs_requested);
+  root.set_double("xs", c.xs);
+  root.set_double("fn", c.fn);
+  root.set_int64("N", as_int64(c.total()));
+  root.set_int64("N_L", as_int64(c.n_large));
+  root.set_int64("N_S", as_int64(c.n_small));
+  root.set_bool("converged", r.converged);
+  root.set_double("wall_seconds", r.wall_seconds);
+  root.set_int64("force_evaluations", as_int64(r.force_evaluations));
+  root.set_int64("minimisations", as_int64(r.minimisations));
+  root.set_int64("steps", as_int64(r.steps));
+
+  {
+    Group p = root.create_group("parameters");
+    for (const auto& [key, value] : r.parameters.values)
+      write_parameter(p, key, value);
+  }
+  {
+    Group t = root.create_group("transitions");
+    t.set_int64("count", r.transitions.count);
+    t.set_double("phi_J1", r.transitions.phi_j1);
+    t.set_int64("index_J1", as_int64(r.transitions.index_j1));
+    t.set_bool("has_phi_J2", r.transitions.phi_j2.has_value());
+    if (r.transitions.phi_j2)
+      t.set_double("phi_J2", *r.transitions.phi_j2);
+    if (r.transitions.index_j2)
+      t.set_int64("index_J2", as_int64(*r.transitions.index_j2));
+  }
+  {
+    Group s = root.create_group("result");
+    for (const auto& [key, value] : run_summary(r))
+      if (value)
+        write_parameter(s, key, *value);
+  }
+  {
+    Group traces = root.create_group("traces");
+    for (const Trace& t : r.traces)
+      write_trace(traces, t);
+  }
+  {
+    Group states = root.create_group("states");
+    if (r.state_j1)
+      write_state(states, "J1", *r.state_j1);
+    if (r.state_j2)
+      write_state(states, "J2", *r.state_j2);
+  }
+  root.write_strings("warnings", r.warnings);
+}
+
+RunResult read_run(const Group& root) {
+  RunResult r;
+  r.backend = root.get_string("backend");
+  r.contact = root.get_string("contact");
+  r.minimiser = root.get_string("minimiser");
+  r.seed = root.get_uint64("seed");
+  Composition& c = r.composition;
+  c.delta = root.get_double("delta");
+  c.xs_requested = root.get_double("xs_requested");
+  c.xs = root.get_double("xs");
+  c.fn = root.get_double("fn");
+  c.n_large = as_size(root.get_int64("N_L"), "N_L");
+  c.n_small = as_size(root.get_int64("N_S"), "N_S");
+  if (root.get_int64("N") != as_int64(c.total()))
+    throw hdf5::Error(fmt::format("N = {} of {} is not N_L + N_S = {}", root.get_int64("N"),
+                                  root.path(), c.total()));
+  r.converged = root.get_bool("converged");
+  r.wall_seconds = root.get_double("wall_seconds");
+  r.force_evaluations = as_size(root.get_int64("force_evaluations"), "force_evaluations");
+  r.minimisations = as_size(root.get_int64("minimisations"), "minimisations");
+  r.steps = as_size(root.get_int64("steps"), "steps");
+
+  {
+    const Group p = root.open_group("parameters");
+    for (const std::string& key : p.attribute_names())
+      r.parameters.values.emplace_back(key, read_parameter(p, key));
+  }
+  {
+    const Group t = root.open_group("transitions");
+    const std::int64_t n = t.get_int64("count");
+    if (n < 0 || n > 2)
+      throw hdf5::Error(fmt::format("{} holds {} transitions", t.path(), n));
+    r.transitions.count = static_cast<int>(n);
+    r.transitions.phi_j1 = t.get_double("phi_J1");
+    r.transitions.index_j1 = as_size(t.get_int64("index_J1"), "index_J1");
+    if (t.get_bool("has_phi_J2"))
+      r.transitions.phi_j2 = t.get_double("phi_J2");
+    if (t.has_attribute("index_J2"))
+      r.transitions.index_j2 = as_size(t.get_int64("index_J2"), "index_J2");
+  }
+  {
+    const Group traces = root.open_group("traces");
+    for (const std::string& branch : traces.links())
+      r.traces.push_back(read_trace(traces, branch));
+  }
+  {
+    const Group states = root.open_group("states");
+    if (states.has_group("J1"))
+      r.state_j1 = read_state(states, "J1");
+    if (states.has_group("J2"))
+      r.state_j2 = read_state(states, "J2");
+  }
+  r.warnings = root.read_strings("warnings");
+  return r;
+}
+
+std::string run_file_temp_path(const std::string& path) {
+  return fmt::format("{}.tmp-{}", path, static_cast<long>(::getpid()));
+}
+
+void write_run_file(const std::string& path, const RunResult& result) {
+  const std::string tmp = run_file_temp_path(path);
+  try {
+    {
+      hdf5::File f = hdf5::File::create(tmp);
+      write_run(f, result);
+      f.close();
+    }
+    // The rename is only atomic for the data if the data reached the disk first.
+    const int fd = ::open(tmp.c_str(), O_RDONLY);
+    if (fd >= 0) {
+      ::fsync(fd);
+      ::close(fd);
+    }
+    std::filesystem::rename(tmp, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+}
+
+RunResult read_run_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(fmt::format("cannot read '{}': no such file", path));
+  if (!hdf5::File::is_hdf5(path))
+    throw InputError(fmt::format("{} is not a bijam result file (not an HDF5 file)", path));
+  try {
+    const hdf5::File f = hdf5::File::open(path);
+    if (!f.has_attribute("program") || f.attribute_kind("program") != hdf5::AttributeKind::String ||
+        f.get_string("program") != result_program)
+      throw InputError(fmt::format("{} is not a bijam result file", path));
+    if (!f.has_attribute("schema_version") ||
+        f.attribute_kind("schema_version") != hdf5::AttributeKind::Int64)
+      throw InputError(fmt::format("{} is not a bijam result file (no schema version)", path));
+    const std::int64_t schema = f.get_int64("schema_version");
+    if (schema != result_schema)
+      throw InputError(fmt::format("{}: schema {} not supported (this bijam {} reads schema {})",
+                                   path, schema, bijam::version, result_schema));
+    return read_run(f);
+  } catch (const hdf5::Error& e) {
+    throw InputError(fmt::format("{} is a damaged bijam result file: {}", path, e.what()));
+  }
+}
+
+void check_output_writable(const std::string& path) {
+  namespace fs = std::filesystem;
+  const char* allowed = "give a file path in an existing, writable directory";
+  if (path.empty())
+    throw InputError(fmt::format("the output path is empty; {}", allowed));
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st))
+    throw InputError(fmt::format("cannot write output '{}': it is a directory; {}", path, allowed));
+  // Renaming onto a device or a fifo would replace it, not write into it.
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(fmt::format(
+        "cannot write output '{}': it exists and is not a regular file; {}", path, allowed));
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty())
+    parent = ".";
+  if (!fs::is_directory(parent, ec))
+    throw InputError(fmt::format("cannot write output '{}': directory '{}' does not exist; {}",
+                                 path, parent.string(), allowed));
+  const std::string tmp = run_file_temp_path(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0)
+    throw InputError(
+        fmt::format("cannot write output '{}': {}; {}", path, std::strerror(errno), allowed));
+  ::close(fd);
+  ::unlink(tmp.c_str());
+}
+
+// ---- summary ------------------------------------------------------------------
+
+Summary run_summary(const RunResult& r) {
+  Summary s;
+  auto put = [&](std::string key, SummaryValue v) { s.emplace_back(std::move(key), std::move(v)); };
+  const Composition& c = r.composition;
+  put("backend", ParameterValue(r.backend));
+  put("contact", ParameterValue(r.contact));
+  put("minimiser", r.minimiser.empty() ? SummaryValue() : ParameterValue(r.minimiser));
+  // JSON readers (and pandas) take an int64 more readily than a uint64; a seed
+  // beyond 2^63 is not one anybody types.
+  put("seed", ParameterValue(static_cast<std::int64_t>(r.seed)));
+  put("delta", number(c.delta));
+  put("xs", number(c.xs));
+  put("xs_requested", number(c.xs_requested));
+  put("fn", number(c.fn));
+  put("N", count(c.total()));
+  put("N_L", count(c.n_large));
+  put("N_S", count(c.n_small));
+  put("converged", ParameterValue(r.converged));
+  put("transitions", ParameterValue(static_cast<std::int64_t>(r.transitions.count)));
+  put("phi_J1", r.transitions.count >= 1 ? number(r.transitions.phi_j1) : SummaryValue());
+  put("phi_J2", r.transitions.count >= 2 && r.transitions.phi_j2 ? number(*r.transitions.phi_j2)
+                                                                 : SummaryValue());
+  auto at = [&](int k, const std::optional<FullState>& state, bool present) {
+    const StateObservables* o = present && state ? &state->observables : nullptr;
+    auto field = [&](const char* stem, const char* suffix, double StateObservables::*m) {
+      put(fmt::format("{}{}{}", stem, k, suffix), o ? number(o->*m) : SummaryValue());
+    };
+    field("n_L", "", &StateObservables::n_large);
+    field("n_S", "", &StateObservables::n_small);
+    field("n_L", "_of_all", &StateObservables::n_large_of_all);
+    field("n_S", "_of_all", &StateObservables::n_small_of_all);
+    field("alpha", "", &StateObservables::mean_overlap);
+    field("Z", "", &StateObservables::z_mean);
+    field("Z", "_backbone", &StateObservables::z_backbone);
+    field("P", "", &StateObservables::pressure);
+    field("E", "", &StateObservables::energy_per_particle);
+    field("rattlers", "", &StateObservables::rattler_fraction);
+  };
+  at(1, r.state_j1, r.transitions.count >= 1);
+  at(2, r.state_j2, r.transitions.count >= 2);
+  put("wall_s", number(r.wall_seconds));
+  put("force_evaluations", count(r.force_evaluations));
+  put("minimisations", count(r.minimisations));
+  put("steps", count(r.steps));
+  put("warnings", ParameterValue(join_warnings(r.warnings)));
+  return s;
+}
+
+} // namespace bijam

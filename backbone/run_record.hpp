@@ -1,0 +1,67 @@
+#pragma once
+
+#include "backbone/run_result.hpp"
+#include "packing/hdf5_file.hpp"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bijam {
+
+// The layout of a bijam result file, schema 1 (all names as written):
+//
+//   /                 attributes: program = "bijam", version, schema_version, backend,
+//                     contact, minimiser ("" for dem), seed, delta, xs_requested, xs, fn,
+//                     N, N_L, N_S, converged, wall_seconds, force_evaluations,
+//                     minimisations, steps
+//   /parameters       one attribute per Parameters entry, in order, with its own type
+//   /transitions      count, phi_J1, index_J1, has_phi_J2 (+ phi_J2, index_J2 if present)
+//   /result           the flat summary (run_summary below) as attributes, null ones left
+//                     out: what a reader wants first; derived, never read back
+//   /traces/<branch>  one group per trace in order, one column dataset per
+//                     StateObservables field (phi, pressure, ..., contacts, converged)
+//   /states/J1, J2    present when captured: datasets positions (N x 2), radii,
+//                     species (0 large, 1 small), z, class (0 rattler, 1 marginal,
+//                     2 backbone); attributes box and every StateObservables field
+//   /warnings         1-D string dataset
+inline constexpr const char* result_program = "bijam";
+inline constexpr std::int64_t result_schema = 1;
+
+void write_run(hdf5::Group& root, const RunResult& result);
+// Reads what write_run wrote; throws hdf5::Error for a missing or mistyped piece.
+RunResult read_run(const hdf5::Group& root);
+
+// Writes to run_file_temp_path(path) and renames it onto path, so a file at path is
+// always complete; on any failure the temporary is removed and the error rethrown.
+void write_run_file(const std::string& path, const RunResult& result);
+// Throws InputError for a file that is missing, not HDF5, not written by bijam,
+// of a schema this build does not read, or damaged.
+RunResult read_run_file(const std::string& path);
+
+// path + ".tmp-<pid>": where write_run_file builds the file, exposed so that a
+// signal handler can remove it if the process is killed while writing.
+std::string run_file_temp_path(const std::string& path);
+
+// Throws InputError unless a file can be created at path (checked by creating and
+// removing the temporary beside it), so a run never starts only to fail at the end.
+void check_output_writable(const std::string& path);
+
+// A summary value: absent (JSON null) where the result has none, e.g. phi_J2 of a
+// packing with one transition, and for any non-finite number.
+using SummaryValue = std::optional<ParameterValue>;
+using Summary = std::vector<std::pair<std::string, SummaryValue>>;
+
+// The flat summary of a run: the one list of keys behind `bijam run --json`, the
+// /result attributes and sweep tables. Keys, in order:
+//   backend, contact, minimiser (null for dem), seed, delta, xs, xs_requested, fn,
+//   N, N_L, N_S, converged, transitions (0 never jammed, 1 or 2), phi_J1, phi_J2,
+//   then for k = 1 (at phi_J1) and k = 2 (at phi_J2; null without a second transition):
+//   n_Lk, n_Sk (per-species backbone fractions), n_Lk_of_all, n_Sk_of_all (over N),
+//   alphak (mean overlap / d_L), Zk (mean Z over all disks), Zk_backbone, Pk (pressure),
+//   Ek (energy per disk), rattlersk (rattler fraction);
+//   then wall_s, force_evaluations, minimisations, steps, warnings (joined by "; ").
+Summary run_summary(const RunResult& result);
+
+} // namespace bijam
