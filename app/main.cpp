@@ -1,6 +1,69 @@
-#include <cstdio>
+#include "app/run_command.hpp"
+#include "packing/error.hpp"
+#include "packing/version.hpp"
 
-int main() {
-  std::puts("bijam: under construction");
-  return 0;
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+namespace {
+
+// Every failure is one line, so scripts and sweeps can log it as one record.
+std::string one_line(std::string s) {
+  for (char& ch : s)
+    if (ch == '\n' || ch == '\r')
+      ch = ' ';
+  while (!s.empty() && s.back() == ' ')
+    s.pop_back();
+  return s;
+}
+
+int fail(int status, const std::string& what) {
+  std::fprintf(stderr, "bijam: %s\n", one_line(what).c_str());
+  return status;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("bijam: both jamming transitions of 2D bidisperse disk packings", "bijam");
+  app.set_version_flag("--version", bijam::version);
+  app.require_subcommand(1);
+  app.footer("Run 'bijam <command> --help' for a command's options. Exit status: 0 done, 1 "
+             "failure, 2 bad input, 3 done but not converged.");
+  bijam::app::RunCommand run(app);
+
+  std::string commands;
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    known = known || sub->get_name() == argv[1];
+  }
+  // CLI11 would call an unknown command a missing one.
+  if (!known)
+    return fail(2, std::string("unknown command '") + argv[1] + "'; commands are: " + commands);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version arrive as "errors" with exit code 0.
+    if (e.get_exit_code() == 0)
+      return app.exit(e);
+    std::string what = e.what();
+    if (app.get_subcommands().empty())
+      what += "; commands are: " + commands;
+    return fail(2, what + "; see 'bijam --help' and 'bijam run --help' for what is allowed");
+  }
+
+  try {
+    if (run.command()->parsed())
+      return run.execute();
+    return fail(2, "no command given; commands are: " + commands);
+  } catch (const bijam::InputError& e) {
+    return fail(2, e.what());
+  } catch (const std::exception& e) {
+    return fail(1, std::string("error: ") + e.what());
+  }
 }

@@ -1,0 +1,398 @@
+#include "app/run_command.hpp"
+
+#include "app/summary.hpp"
+#include "backbone/run_record.hpp"
+#include "fire/minimiser.hpp"
+#include "packing/composition.hpp"
+#include "packing/contact_law.hpp"
+#include "packing/error.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <csignal>
+#include <cstring>
+#include <fmt/format.h>
+#include <iostream>
+#include <unistd.h>
+
+namespace bijam::app {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) {
+  throw InputError(what);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// ---- interruption -------------------------------------------------------------
+
+// The temporary an interrupted write would leave; a fixed buffer because a signal
+// handler may touch nothing that allocates.
+char pending_temp[4096] = {0};
+
+extern "C" void on_signal(int sig) {
+  if (pending_temp[0])
+    ::unlink(pending_temp);
+  const char* msg = sig == SIGINT ? "bijam: interrupted (SIGINT); no output written\n"
+                                  : "bijam: terminated (SIGTERM); no output written\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, msg, std::strlen(msg));
+  (void)ignored;
+  ::_exit(128 + sig);
+}
+
+// Nothing reaches `output` before the run has finished (write_run_file builds a
+// temporary and renames it), so a signal only has the temporary to clean up.
+void guard_output(const std::string& output) {
+  const std::string tmp = output.empty() ? std::string() : run_file_temp_path(output);
+  if (tmp.size() >= sizeof pending_temp)
+    bad(fmt::format("the output path is too long ({} characters)", output.size()));
+  std::memcpy(pending_temp, tmp.c_str(), tmp.size() + 1);
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) {
+    // A signal ignored at start (nohup, a background job of a script) stays ignored.
+    struct sigaction old {};
+    sigaction(sig, nullptr, &old);
+    if (old.sa_handler != SIG_IGN)
+      sigaction(sig, &sa, nullptr);
+  }
+}
+
+void release_output() {
+  pending_temp[0] = '\0';
+}
+
+} // namespace
+
+// ---- options ------------------------------------------------------------------
+
+RunOptions::RunOptions(CLI::App& cmd) {
+  RunRequest& rq = defaults_.request;
+  FireSettings& fire = defaults_.fire;
+  DemSettings& dem = defaults_.dem;
+  max_iterations_ = static_cast<std::int64_t>(fire.minimisation.max_iterations);
+  persistence_ = static_cast<std::int64_t>(rq.locator.persistence);
+  ns_fraction_ = rq.locator.ns_of_all ? "all" : "species";
+  steps_per_collision_ = dem.steps_per_collision;
+
+  const char* composition = "Composition";
+  const char* protocol = "Protocol";
+  const char* analysis = "Backbone and transitions";
+  const char* fire_group = "FIRE backend (--backend fire)";
+  const char* dem_group = "DEM backend (--backend dem)";
+
+  delta_opt_ = cmd.add_option("--delta", delta_, "size ratio r_S / r_L, in (0, 1]; required")
+                   ->group(composition);
+  xs_opt_ = cmd.add_option("--xs", xs_,
+                           "small-disk area fraction X_S = N_S delta^2 / (N_L + N_S delta^2), in "
+                           "[0, 1]; give exactly one of --xs, --fn")
+                ->group(composition);
+  fn_opt_ = cmd.add_option("--fn", fn_, "small-disk number fraction f_n = N_S / N, in [0, 1]")
+                ->group(composition);
+  cmd.add_option("-N", n_, "number of disks, at least 2")
+      ->capture_default_str()
+      ->group(composition);
+  seed_ = std::to_string(rq.seed);
+  cmd.add_option("--seed", seed_, "seed of the random initial configuration, 0 to 2^64 - 1")
+      ->type_name("UINT")
+      ->capture_default_str()
+      ->group(composition);
+
+  cmd.add_option("--backend", backend_, "fire (quasi-static compress and minimise) or dem")
+      ->capture_default_str()
+      ->group(protocol);
+  cmd.add_option("--contact", rq.contact, "contact law: harmonic or hertz")
+      ->capture_default_str()
+      ->group(protocol);
+  cmd.add_option("--phi-init", rq.phi_init,
+                 "packing fraction of the random start (overlaps allowed)")
+      ->capture_default_str()
+      ->group(protocol);
+  cmd.add_option("--phi0", rq.phi0, "packing fraction the branches start from")
+      ->capture_default_str()
+      ->group(protocol);
+  cmd.add_option("--phi-max", rq.phi_max,
+                 "densest packing fraction; needs 0 < phi-init < phi0 < phi-max < 1")
+      ->capture_default_str()
+      ->group(protocol);
+  cmd.add_option("--skin", rq.skin, "Verlet skin in d_L (0: a quarter of the small diameter)")
+      ->capture_default_str()
+      ->group(protocol);
+
+  cmd.add_option("--backbone", backbone_,
+                 "backbone rule: paper (Z >= 4) or pruned (iterative removal of Z < 3)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--ns-threshold", rq.locator.ns_threshold,
+                 "n_S* that marks the second transition, in (0, 1]")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--ns-fraction", ns_fraction_,
+                 "the n_S that --ns-threshold applies to: all (N_S^c / N, the paper's) or "
+                 "species (N_S^c / N_S)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--contact-floor", rq.network.contact_energy_floor,
+                 "a pair counts as a contact only above this elastic energy (>= 0)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--energy-threshold", rq.locator.energy_threshold,
+                 "rigid when the minimised energy per disk exceeds this (fire; > 0)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--pressure-threshold", rq.locator.pressure_threshold,
+                 "rigid when the pressure exceeds this (dem; > 0)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--min-gap", rq.locator.min_gap,
+                 "phi_J2 must lie this far above phi_J1 to count as a second transition (>= 0)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--persistence", persistence_,
+                 "consecutive unjammed states that end the rigid stretch (>= 1)")
+      ->capture_default_str()
+      ->group(analysis);
+
+  std::string minimiser_help = "energy minimiser: " + joined(minimiser_names());
+  fire_only_ = {
+      cmd.add_option("--minimiser", fire.minimiser, minimiser_help)
+          ->capture_default_str()
+          ->group(fire_group),
+      cmd.add_option("--ftol", fire.minimisation.force_tolerance,
+                     "converged when max_i |F_i| is below this (> 0)")
+          ->capture_default_str()
+          ->group(fire_group),
+      cmd.add_option("--max-iterations", max_iterations_,
+                     "iterations after which a minimisation counts as not converged (>= 1)")
+          ->capture_default_str()
+          ->group(fire_group),
+      cmd.add_option("--phi-step", fire.phi_step,
+                     "step in phi along both branches (> 0, at most phi-max - phi0)")
+          ->capture_default_str()
+          ->group(fire_group),
+      cmd.add_option("--j1-resolution", fire.j1_resolution,
+                     "bracket width of phi_J1 after bisection (> 0)")
+          ->capture_default_str()
+          ->group(fire_group),
+      cmd.add_option("--j2-resolution", fire.j2_resolution,
+                     "bracket width of phi_J2 after bisection (> 0)")
+          ->capture_default_str()
+          ->group(fire_group),
+  };
+
+  dem_only_ = {
+      cmd.add_option("--rate", dem.rate, "peak compression rate eps_dot t_c (> 0)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--decompression-ratio", dem.decompression_ratio,
+                     "decompression this many times slower than compression (> 0)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--restitution", dem.restitution, "coefficient of restitution e, in (0, 1]")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--damping", damping_, "damping regime: paper or overdamped")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--background-damping", dem.background_damping,
+                     "background damping in 1/t_c (>= 0; 0: the regime's default)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--dt-factor", steps_per_collision_,
+                     "time steps per binary collision time, dt = t_c / n (>= 1)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--v0", dem.v0, "initial velocities uniform in [-v0, v0], in d_L / t_c (>= 0)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--relax-ke", dem.relax_kinetic_threshold,
+                     "stage II ends below this kinetic energy per disk (> 0)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--sample-dphi", dem.sample_dphi,
+                     "trace spacing in phi along stages III and IV (> 0)")
+          ->capture_default_str()
+          ->group(dem_group),
+  };
+}
+
+RunSpec RunOptions::spec() const {
+  RunSpec s = defaults_;
+  RunRequest& rq = s.request;
+
+  if (backend_ != "fire" && backend_ != "dem")
+    bad(fmt::format("unknown backend '{}': allowed are fire, dem", backend_));
+  s.backend = backend_;
+  const bool fire = backend_ == "fire";
+  for (const CLI::Option* o : fire ? dem_only_ : fire_only_)
+    if (o->count() > 0)
+      bad(fmt::format("{} applies to --backend {} only, not to --backend {}", o->get_name(),
+                      fire ? "dem" : "fire", backend_));
+
+  (void)contact_law_from_name(rq.contact);
+  if (fire) {
+    const std::vector<std::string> names = minimiser_names();
+    if (std::find(names.begin(), names.end(), s.fire.minimiser) == names.end())
+      bad(fmt::format("unknown minimiser '{}': allowed are {}", s.fire.minimiser, joined(names)));
+  }
+  if (backbone_ == "paper")
+    rq.network.rule = BackboneRule::Paper;
+  else if (backbone_ == "pruned")
+    rq.network.rule = BackboneRule::Pruned;
+  else
+    bad(fmt::format("unknown backbone rule '{}': allowed are paper, pruned", backbone_));
+  if (ns_fraction_ == "all")
+    rq.locator.ns_of_all = true;
+  else if (ns_fraction_ == "species")
+    rq.locator.ns_of_all = false;
+  else
+    bad(fmt::format("unknown --ns-fraction '{}': allowed are all, species", ns_fraction_));
+  if (damping_ == "paper")
+    s.dem.damping = DampingRegime::Paper;
+  else if (damping_ == "overdamped")
+    s.dem.damping = DampingRegime::Overdamped;
+  else
+    bad(fmt::format("unknown damping regime '{}': allowed are paper, overdamped", damping_));
+
+  if (delta_opt_->count() == 0)
+    bad("--delta is required: the size ratio r_S / r_L, in (0, 1]");
+  if (xs_opt_->count() > 0 && fn_opt_->count() > 0)
+    bad("--xs and --fn both given: give the composition as exactly one of them");
+  if (xs_opt_->count() == 0 && fn_opt_->count() == 0)
+    bad("no composition given: give exactly one of --xs (small-disk area fraction X_S) or --fn "
+        "(number fraction N_S / N)");
+  {
+    // CLI11 would wrap "-1" round to 2^64 - 1 for an unsigned option; a seed
+    // that is not what was typed must not pass.
+    std::uint64_t seed = 0;
+    const char* end = seed_.data() + seed_.size();
+    const auto [ptr, ec] = std::from_chars(seed_.data(), end, seed);
+    if (seed_.empty() || ec != std::errc() || ptr != end)
+      bad(fmt::format("--seed '{}' is not a whole number from 0 to 2^64 - 1", seed_));
+    rq.seed = seed;
+  }
+  if (n_ < 2)
+    bad(fmt::format("N = {} is too small: N must be at least 2", n_));
+  const auto n = static_cast<std::size_t>(n_);
+  rq.composition = xs_opt_->count() > 0 ? composition_from_xs(delta_, xs_, n)
+                                        : composition_from_fn(delta_, fn_, n);
+
+  if (!(rq.phi_init > 0.0 && rq.phi_init < rq.phi0 && rq.phi0 < rq.phi_max && rq.phi_max < 1.0))
+    bad(fmt::format("packing fractions out of order: need 0 < --phi-init < --phi0 < --phi-max "
+                    "< 1, got {}, {}, {}",
+                    rq.phi_init, rq.phi0, rq.phi_max));
+  if (!(rq.skin >= 0.0))
+    bad(fmt::format("--skin = {} must be at least 0 (0 chooses it)", rq.skin));
+  if (!(rq.locator.ns_threshold > 0.0 && rq.locator.ns_threshold <= 1.0))
+    bad(fmt::format("--ns-threshold = {} is outside (0, 1]", rq.locator.ns_threshold));
+  if (!(rq.network.contact_energy_floor >= 0.0))
+    bad(fmt::format("--contact-floor = {} must be at least 0", rq.network.contact_energy_floor));
+  if (!(rq.locator.energy_threshold > 0.0))
+    bad(fmt::format("--energy-threshold = {} must be positive", rq.locator.energy_threshold));
+  if (!(rq.locator.pressure_threshold > 0.0))
+    bad(fmt::format("--pressure-threshold = {} must be positive", rq.locator.pressure_threshold));
+  if (!(rq.locator.min_gap >= 0.0))
+    bad(fmt::format("--min-gap = {} must be at least 0", rq.locator.min_gap));
+  if (persistence_ < 1)
+    bad(fmt::format("--persistence = {} must be at least 1", persistence_));
+  rq.locator.persistence = static_cast<std::size_t>(persistence_);
+  rq.locator.criterion = fire ? RigidityCriterion::Energy : RigidityCriterion::Pressure;
+
+  FireSettings& f = s.fire;
+  if (!(f.minimisation.force_tolerance > 0.0))
+    bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
+  if (max_iterations_ < 1)
+    bad(fmt::format("--max-iterations = {} must be at least 1", max_iterations_));
+  f.minimisation.max_iterations = static_cast<std::size_t>(max_iterations_);
+  if (!(f.phi_step > 0.0 && f.phi_step <= rq.phi_max - rq.phi0))
+    bad(fmt::format("--phi-step = {} must be positive and at most --phi-max - --phi0 = {}",
+                    f.phi_step, rq.phi_max - rq.phi0));
+  if (!(f.j1_resolution > 0.0))
+    bad(fmt::format("--j1-resolution = {} must be positive", f.j1_resolution));
+  if (!(f.j2_resolution > 0.0))
+    bad(fmt::format("--j2-resolution = {} must be positive", f.j2_resolution));
+
+  DemSettings& d = s.dem;
+  if (!(d.rate > 0.0))
+    bad(fmt::format("--rate = {} must be positive", d.rate));
+  if (!(d.decompression_ratio > 0.0))
+    bad(fmt::format("--decompression-ratio = {} must be positive", d.decompression_ratio));
+  if (!(d.restitution > 0.0 && d.restitution <= 1.0))
+    bad(fmt::format("--restitution = {} is outside (0, 1]", d.restitution));
+  if (!(d.background_damping >= 0.0))
+    bad(fmt::format("--background-damping = {} must be at least 0", d.background_damping));
+  if (steps_per_collision_ < 1 || steps_per_collision_ > 1'000'000'000)
+    bad(fmt::format("--dt-factor = {} must be between 1 and 1e9", steps_per_collision_));
+  d.steps_per_collision = static_cast<int>(steps_per_collision_);
+  if (!(d.v0 >= 0.0))
+    bad(fmt::format("--v0 = {} must be at least 0", d.v0));
+  if (!(d.relax_kinetic_threshold > 0.0))
+    bad(fmt::format("--relax-ke = {} must be positive", d.relax_kinetic_threshold));
+  if (!(d.sample_dphi > 0.0))
+    bad(fmt::format("--sample-dphi = {} must be positive", d.sample_dphi));
+  return s;
+}
+
+RunSpec run_spec_from_arguments(const std::vector<std::string>& arguments) {
+  CLI::App parser("bijam run options", "bijam run");
+  RunOptions options(parser);
+  // CLI11 consumes a vector from the back.
+  std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
+  try {
+    parser.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw InputError(fmt::format("{}; see 'bijam run --help' for the options", e.what()));
+  }
+  return options.spec();
+}
+
+// ---- bijam run ----------------------------------------------------------------
+
+RunCommand::RunCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "run", "Locate the jamming transitions of one packing (fire: quasi-static compress and "
+             "minimise; dem: the paper's four-stage dynamic protocol).");
+  options_ = std::make_unique<RunOptions>(*command_);
+  const char* output_group = "Output";
+  output_opt_ =
+      command_
+          ->add_option("-o,--output", output_,
+                       "write the run to this HDF5 file (nothing is written unless given)")
+          ->group(output_group);
+  command_->add_flag("--json", json_, "print one JSON object on stdout instead of the summary")
+      ->group(output_group);
+  command_->add_flag("--quiet", quiet_, "no progress lines on stderr")->group(output_group);
+  command_->footer(
+      "Exit status: 0 done; 2 bad input (one line on stderr, nothing written); 3 done, but some "
+      "minimisation or stage did not converge (said so in the summary, JSON and file); 1 any "
+      "other failure; 130 / 143 interrupted by SIGINT / SIGTERM (nothing written).");
+}
+
+int RunCommand::execute() const {
+  RunSpec spec = options_->spec();
+  if (output_opt_->count() > 0)
+    check_output_writable(output_);
+  if (!quiet_)
+    spec.request.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  guard_output(output_);
+
+  const RunResult result = bijam::execute(spec);
+  if (!output_.empty())
+    write_run_file(output_, result);
+  release_output();
+
+  if (json_)
+    std::cout << json_summary(result, output_) << std::endl;
+  else
+    std::cout << human_summary(result, output_) << std::flush;
+  return result.converged ? 0 : 3;
+}
+
+} // namespace bijam::app

@@ -1,0 +1,66 @@
+#pragma once
+
+#include "sweeps/run_spec.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bijam::app {
+
+// The options that say what one run computes (backend, composition, protocol,
+// tolerances), bound to a CLI11 command. `bijam run` and the sweep grid files'
+// [options] both go through this, so an option means the same in both places.
+// Not movable: CLI11 holds references into it.
+class RunOptions {
+public:
+  explicit RunOptions(CLI::App& command);
+  RunOptions(const RunOptions&) = delete;
+  RunOptions& operator=(const RunOptions&) = delete;
+
+  // The validated spec; throws InputError naming what is wrong and what is allowed.
+  RunSpec spec() const;
+
+private:
+  RunSpec defaults_; // bound to the options: holds the parsed values afterwards
+  std::string backend_ = "fire";
+  double delta_ = 0.0;
+  double xs_ = 0.0, fn_ = 0.0;
+  std::int64_t n_ = 1000;
+  std::string seed_;
+  std::string backbone_ = "paper";
+  std::string damping_ = "paper";
+  std::string ns_fraction_;
+  std::int64_t max_iterations_ = 0;
+  std::int64_t persistence_ = 0;
+  std::int64_t steps_per_collision_ = 0;
+  CLI::Option *delta_opt_ = nullptr, *xs_opt_ = nullptr, *fn_opt_ = nullptr;
+  std::vector<CLI::Option*> fire_only_, dem_only_;
+};
+
+// Parses `bijam run` physics arguments (no -o, --json, --quiet) into a spec, for
+// sweeps (a RunArgumentParser); throws InputError for anything wrong.
+RunSpec run_spec_from_arguments(const std::vector<std::string>& arguments);
+
+// `bijam run`: the physics options plus output, format and progress.
+class RunCommand {
+public:
+  explicit RunCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  // Validates, checks the output can be written, runs, reports, writes. Returns the
+  // exit status: 0, or 3 when some minimisation or stage did not converge.
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  std::unique_ptr<RunOptions> options_;
+  CLI::Option* output_opt_ = nullptr;
+  std::string output_;
+  bool json_ = false;
+  bool quiet_ = false;
+};
+
+} // namespace bijam::app

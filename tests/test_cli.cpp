@@ -1,0 +1,267 @@
+// Drives the built `bijam` executable as a user would: exit status, what lands
+// on stdout and stderr, and what is (not) left on disk.
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag) {
+    static int counter = 0;
+    path = fs::temp_directory_path() / ("bijam_test_cli_" + tag + "_" + std::to_string(::getpid()) +
+                                        "_" + std::to_string(counter++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `bijam <args>` from `cwd` with output captured beside, not inside, it.
+// The timeout keeps a bad input that is wrongly accepted from hanging the suite.
+Outcome bijam(const std::string& args, const fs::path& cwd, const fs::path& capture) {
+  const fs::path out = capture / "stdout", err = capture / "stderr";
+  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 '" BIJAM_EXECUTABLE "' " +
+                          args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  return o;
+}
+
+std::size_t lines(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s)
+    n += c == '\n';
+  return n;
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    out.push_back(e.path().filename().string());
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("every bad input of issue 2 gives exit 2, one line on stderr and no file", "[cli]") {
+  TempDir work("work"), capture("capture");
+  const std::string out = (work.path / "out.h5").string();
+  // A small, quick packing, so that an input wrongly accepted still ends soon.
+  const std::string ok = "--delta 0.714285714 --fn 0.5 -N 16";
+
+  const std::vector<std::string> bad = {
+      // delta outside (0, 1]
+      "--delta 0 --xs 0.1 -N 16",
+      "--delta 1.5 --xs 0.1 -N 16",
+      "--delta -0.2 --xs 0.1 -N 16",
+      "--delta nan --xs 0.1 -N 16",
+      // X_S or f_n outside [0, 1]
+      "--delta 0.5 --xs 1.5 -N 16",
+      "--delta 0.5 --xs -0.1 -N 16",
+      "--delta 0.5 --fn 1.01 -N 16",
+      "--delta 0.5 --fn -0.5 -N 16",
+      // both or neither of --xs / --fn
+      "--delta 0.5 --xs 0.1 --fn 0.1 -N 16",
+      "--delta 0.5 -N 16",
+      "--xs 0.1 -N 16",
+      // N < 2
+      "--delta 0.5 --xs 0.1 -N 1",
+      "--delta 0.5 --xs 0.1 -N 0",
+      "--delta 0.5 --xs 0.1 -N -3",
+      // rounding empties a species that 0 < X_S < 1 asks for
+      "--delta 0.5 --xs 0.001 -N 10",
+      "--delta 0.5 --xs 0.999 -N 10",
+      "--delta 0.5 --fn 0.01 -N 10",
+      // phi values out of order or outside (0, 1)
+      ok + " --phi-init 0.75",
+      ok + " --phi0 0.96",
+      ok + " --phi-max 1.0",
+      ok + " --phi-max 1.5",
+      ok + " --phi-init 0",
+      ok + " --phi-init -0.1",
+      ok + " --phi0 0.3",
+      // unknown backend, contact law, minimiser (and the other names)
+      ok + " --backend lammps",
+      ok + " --contact linear",
+      ok + " --minimiser bfgs",
+      ok + " --backbone strict",
+      ok + " --backend dem --damping heavy",
+      // options of the other backend
+      ok + " --backend dem --minimiser lbfgs",
+      ok + " --rate 1e-3",
+      // tolerances and thresholds
+      ok + " --ftol 0",
+      ok + " --ftol -1e-12",
+      ok + " --j1-resolution 0",
+      ok + " --j2-resolution -1",
+      ok + " --phi-step 0",
+      ok + " --ns-threshold 1.5",
+      ok + " --energy-threshold 0",
+      ok + " --contact-floor -1",
+      ok + " --skin -0.1",
+      ok + " --max-iterations 0",
+      ok + " --backend dem --restitution 0",
+      ok + " --backend dem --rate -1",
+      ok + " --backend dem --dt-factor 0",
+      // what the parser itself refuses
+      ok + " --seed -1",
+      ok + " --seed 1.5",
+      ok + " --bogus",
+      "--delta abc --xs 0.1 -N 16",
+      ok + " -N many",
+  };
+  for (const std::string& args : bad) {
+    INFO("bijam run " << args);
+    const Outcome o = bijam("run " + args + " -o '" + out + "'", work.path, capture.path);
+    CHECK(o.status == 2);
+    CHECK(lines(o.err) == 1);
+    CHECK(o.err.rfind("bijam: ", 0) == 0);
+    CHECK(o.err.size() > std::string("bijam: \n").size());
+    CHECK(o.out.empty());
+    CHECK(entries(work.path).empty());
+  }
+}
+
+TEST_CASE("an output path that cannot be written is refused before the run", "[cli]") {
+  TempDir work("work"), capture("capture");
+  const std::string ok = "run --delta 0.714285714 --fn 0.5 -N 16";
+  const fs::path blocker = work.path / "a_file";
+  std::ofstream(blocker) << "x";
+
+  const std::vector<std::string> outputs = {
+      "/nonexistent_bijam_dir/out.h5",
+      (work.path / "missing" / "out.h5").string(),
+      work.path.string(),            // a directory
+      (blocker / "out.h5").string(), // below a regular file
+      "/dev/null",                   // not a regular file
+      "''",                          // empty
+  };
+  for (const std::string& o : outputs) {
+    INFO("-o " << o);
+    const std::string quoted = o == "''" ? o : "'" + o + "'";
+    const Outcome r = bijam(ok + " -o " + quoted, work.path, capture.path);
+    CHECK(r.status == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.rfind("bijam: ", 0) == 0);
+    CHECK(entries(work.path) == std::vector<std::string>{"a_file"});
+    CHECK(slurp(blocker) == "x");
+  }
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK_FALSE(fs::exists("/nonexistent_bijam_dir"));
+}
+
+TEST_CASE("commands and flags that are not bijam's are refused in one line", "[cli]") {
+  TempDir work("work"), capture("capture");
+  for (const char* args : {"", "frobnicate", "--bogus", "run --delta"}) {
+    INFO("bijam " << args);
+    const Outcome o = bijam(args, work.path, capture.path);
+    CHECK(o.status == 2);
+    CHECK(lines(o.err) == 1);
+    CHECK(o.err.rfind("bijam: ", 0) == 0);
+    CHECK(entries(work.path).empty());
+  }
+}
+
+TEST_CASE("--help states the options, their defaults and the exit statuses", "[cli]") {
+  TempDir work("work"), capture("capture");
+  const Outcome top = bijam("--help", work.path, capture.path);
+  CHECK(top.status == 0);
+  CHECK(top.out.find("run") != std::string::npos);
+
+  const Outcome run = bijam("run --help", work.path, capture.path);
+  CHECK(run.status == 0);
+  CHECK(run.err.empty());
+  for (const char* needle : {"--backend",
+                             "--delta",
+                             "--xs",
+                             "--fn",
+                             "-N INT=1000",
+                             "--seed UINT=1",
+                             "hertz",
+                             "--minimiser",
+                             "lbfgs",
+                             "--backbone",
+                             "pruned",
+                             "--ns-threshold FLOAT=0.6",
+                             "--contact-floor",
+                             "--energy-threshold FLOAT=1e-16",
+                             "--phi-init FLOAT=0.3",
+                             "--phi0 FLOAT=0.7",
+                             "--phi-max FLOAT=0.95",
+                             "--phi-step",
+                             "--ftol",
+                             "--j1-resolution",
+                             "--j2-resolution",
+                             "--skin",
+                             "--rate",
+                             "--restitution",
+                             "--damping",
+                             "overdamped",
+                             "--background-damping",
+                             "--dt-factor",
+                             "--v0",
+                             "--relax-ke",
+                             "--sample-dphi",
+                             "--decompression-ratio",
+                             "-o,--output",
+                             "--json",
+                             "--quiet",
+                             "Exit status",
+                             "3 done"}) {
+    INFO(needle);
+    CHECK(run.out.find(needle) != std::string::npos);
+  }
+
+  const Outcome version = bijam("--version", work.path, capture.path);
+  CHECK(version.status == 0);
+  CHECK_FALSE(version.out.empty());
+  CHECK(entries(work.path).empty());
+}
+
+TEST_CASE("SIGTERM during a run exits cleanly and leaves no output", "[cli]") {
+  TempDir work("work"), capture("capture");
+  const fs::path out = work.path / "out.h5";
+  // A packing large enough to be still running when the signal arrives.
+  const std::string cmd = "cd '" + work.path.string() +
+                          "' && '" BIJAM_EXECUTABLE
+                          "' run --delta 0.714285714 --fn 0.5 -N 2000 --quiet -o '" +
+                          out.string() + "' >/dev/null 2>'" + (capture.path / "stderr").string() +
+                          "' & pid=$!; sleep 1; kill -TERM $pid; wait $pid; exit $?";
+  const int raw = std::system(cmd.c_str()); // std::system runs it with sh
+  REQUIRE(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 143);
+  const std::string err = slurp(capture.path / "stderr");
+  CHECK(lines(err) == 1);
+  CHECK(err.find("SIGTERM") != std::string::npos);
+  CHECK(entries(work.path).empty());
+}
