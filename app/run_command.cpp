@@ -165,6 +165,10 @@ RunOptions::RunOptions(CLI::App& cmd) {
       cmd.add_option("--minimiser", fire.minimiser, minimiser_help)
           ->capture_default_str()
           ->group(fire_group),
+      cmd.add_option("--decompression-minimiser", fire.decompression_minimiser,
+                     "minimiser of the decompression branch and bisections (default: the same "
+                     "as --minimiser)")
+          ->group(fire_group),
       cmd.add_option("--ftol", fire.minimisation.force_tolerance,
                      "converged when max_i |F_i| is below this (> 0)")
           ->capture_default_str()
@@ -239,8 +243,14 @@ RunSpec RunOptions::spec() const {
   (void)contact_law_from_name(rq.contact);
   if (fire) {
     const std::vector<std::string> names = minimiser_names();
-    if (std::find(names.begin(), names.end(), s.fire.minimiser) == names.end())
+    auto known = [&](const std::string& m) {
+      return std::find(names.begin(), names.end(), m) != names.end();
+    };
+    if (!known(s.fire.minimiser))
       bad(fmt::format("unknown minimiser '{}': allowed are {}", s.fire.minimiser, joined(names)));
+    if (!s.fire.decompression_minimiser.empty() && !known(s.fire.decompression_minimiser))
+      bad(fmt::format("unknown decompression minimiser '{}': allowed are {}",
+                      s.fire.decompression_minimiser, joined(names)));
   }
   if (backbone_ == "paper")
     rq.network.rule = BackboneRule::Paper;

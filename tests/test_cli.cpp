@@ -114,6 +114,7 @@ TEST_CASE("every bad input of issue 2 gives exit 2, one line on stderr and no fi
       ok + " --backend lammps",
       ok + " --contact linear",
       ok + " --minimiser bfgs",
+      ok + " --decompression-minimiser bfgs",
       ok + " --backbone strict",
       ok + " --backend dem --damping heavy",
       // options of the other backend
