@@ -23,7 +23,9 @@ namespace {
 
 // Range values are rounded to 12 significant digits so that 0.1 + 2 * 0.05
 // comes out as 0.2, the number the user meant.
-double tidy(double x) { return std::stod(fmt::format("{:.12g}", x)); }
+double tidy(double x) {
+  return std::stod(fmt::format("{:.12g}", x));
+}
 
 double as_number(const toml::node& n, const std::string& what) {
   if (auto v = n.value<double>())
@@ -41,8 +43,8 @@ std::vector<double> number_list(const toml::node& n, const std::string& key) {
   } else if (const auto* tab = n.as_table()) {
     for (const auto& [k, _] : *tab)
       if (k.str() != "from" && k.str() != "to" && k.str() != "step")
-        throw InputError(fmt::format("grid: unknown key '{}' in range {}: allowed are from, to, step",
-                                     k.str(), key));
+        throw InputError(fmt::format(
+            "grid: unknown key '{}' in range {}: allowed are from, to, step", k.str(), key));
     const auto* from = tab->get("from");
     const auto* to = tab->get("to");
     const auto* step = tab->get("step");
@@ -59,7 +61,8 @@ std::vector<double> number_list(const toml::node& n, const std::string& key) {
     for (long k = 0; k <= count; ++k)
       out.push_back(tidy(a + static_cast<double>(k) * s));
   } else {
-    throw InputError(fmt::format("grid: {} must be a number, a list or a range {{from, to, step}}", key));
+    throw InputError(
+        fmt::format("grid: {} must be a number, a list or a range {{from, to, step}}", key));
   }
   if (out.empty())
     throw InputError(fmt::format("grid: {} is empty", key));
@@ -139,9 +142,10 @@ Grid parse_grid(const std::string& text, const std::string& path) {
     } else if (k == "name" || k == "description") {
       // Free text for people; kept with the grid's text.
     } else {
-      throw InputError(fmt::format("grid: unknown key '{}': allowed are backend, N, delta, xs or fn, "
-                                   "realisations or seeds, options, name, description",
-                                   k));
+      throw InputError(
+          fmt::format("grid: unknown key '{}': allowed are backend, N, delta, xs or fn, "
+                      "realisations or seeds, options, name, description",
+                      k));
     }
   }
   if (!have_delta)
@@ -178,11 +182,16 @@ std::vector<Task> grid_tasks(const Grid& g) {
 }
 
 std::vector<std::string> Task::run_arguments(const Grid& g) const {
-  std::vector<std::string> a = {"--backend", g.backend,
-                                "--delta",   fmt::format("{:.17g}", delta),
-                                "--" + g.composition_key, fmt::format("{:.17g}", composition),
-                                "-N",        std::to_string(g.n),
-                                "--seed",    std::to_string(seed)};
+  std::vector<std::string> a = {"--backend",
+                                g.backend,
+                                "--delta",
+                                fmt::format("{:.17g}", delta),
+                                "--" + g.composition_key,
+                                fmt::format("{:.17g}", composition),
+                                "-N",
+                                std::to_string(g.n),
+                                "--seed",
+                                std::to_string(seed)};
   for (const auto& [k, v] : g.options) {
     a.push_back("--" + k);
     a.push_back(v);

@@ -18,7 +18,8 @@ Shard parse_shard(const std::string& spec) {
   const std::string_view all(spec);
   if (slash == std::string::npos || !number(all.substr(0, slash), s.k) ||
       !number(all.substr(slash + 1), s.n) || s.n < 1 || s.k < 1 || s.k > s.n)
-    throw InputError(fmt::format("shard '{}' is not K/N with 1 <= K <= N (for example 3/64)", spec));
+    throw InputError(
+        fmt::format("shard '{}' is not K/N with 1 <= K <= N (for example 3/64)", spec));
   return s;
 }
 

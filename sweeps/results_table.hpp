@@ -1,0 +1,43 @@
+#pragma once
+
+#include "backbone/run_record.hpp"
+#include "backbone/run_result.hpp"
+#include "packing/hdf5_file.hpp"
+#include "sweeps/grid.hpp"
+
+#include <string>
+#include <vector>
+
+namespace bijam {
+
+// One row of a sweep's table: the task, how it ended, and the run's summary
+// (run_summary's keys plus N_S/N_L and n_S2 - n_S1).
+struct TableRow {
+  std::size_t task = 0;
+  std::string status; // "ok", "unconverged" or "failed"
+  std::string error;  // why a failed task failed
+  Summary values;
+
+  const SummaryValue* find(const std::string& key) const;
+  // The value as a number, or NaN when absent or not numeric.
+  double number(const std::string& key) const;
+  std::string text(const std::string& key) const;
+};
+
+TableRow row_from_result(const Task& task, const RunResult& result);
+TableRow row_from_failure(const Task& task, const Grid& grid, const std::string& error);
+
+// The table's columns in order, each with how it is stored.
+enum class ColumnKind { Int, Double, Text };
+struct Column {
+  const char* name;
+  ColumnKind kind;
+};
+const std::vector<Column>& table_columns();
+
+// Column datasets under `group` (one per column, rows in task order). Absent
+// numbers are stored as NaN, the missing-value marker h5py and pandas expect.
+void write_table(hdf5::Group& group, const std::vector<TableRow>& rows);
+std::vector<TableRow> read_table(const hdf5::Group& group);
+
+} // namespace bijam

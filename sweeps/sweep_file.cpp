@@ -1,0 +1,111 @@
+#include "sweeps/sweep_file.hpp"
+
+#include "backbone/run_record.hpp"
+#include "packing/error.hpp"
+#include "packing/version.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace bijam {
+
+std::string run_group_name(std::size_t task) {
+  return fmt::format("task-{:06d}", task);
+}
+
+namespace {
+
+// A run source is either a part file (a run file of its own) or "FILE#task" for a
+// run already stored in a sweep file.
+RunResult read_source(const std::string& source) {
+  const auto hash = source.rfind('#');
+  if (hash != std::string::npos)
+    return read_sweep_run(source.substr(0, hash), std::stoul(source.substr(hash + 1)));
+  return read_run_file(source);
+}
+
+} // namespace
+
+void write_sweep_file(const std::string& path, const SweepHeader& header,
+                      const std::vector<TableRow>& rows,
+                      const std::vector<std::string>& run_sources) {
+  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
+  try {
+    {
+      hdf5::File f = hdf5::File::create(temp);
+      f.set_string("program", result_program);
+      f.set_string("kind", sweep_kind);
+      f.set_int64("schema", sweep_schema);
+      f.set_string("version", version);
+      f.set_string("grid_text", header.grid_text);
+      f.set_string("grid_hash", header.grid_hash);
+      f.set_string("grid_path", header.grid_path);
+      f.set_string("backend", header.backend);
+      f.set_string("shard", header.shard);
+      f.set_int64("grid_tasks", static_cast<std::int64_t>(header.grid_tasks));
+      f.set_int64("rows", static_cast<std::int64_t>(rows.size()));
+      hdf5::Group table = f.create_group("table");
+      write_table(table, rows);
+      if (!run_sources.empty()) {
+        hdf5::Group runs = f.create_group("runs");
+        for (std::size_t k = 0; k < rows.size() && k < run_sources.size(); ++k) {
+          if (run_sources[k].empty())
+            continue;
+          hdf5::Group g = runs.create_group(run_group_name(rows[k].task));
+          write_run(g, read_source(run_sources[k]));
+        }
+      }
+      f.close();
+    }
+    std::filesystem::rename(temp, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw;
+  }
+}
+
+bool is_sweep_file(const std::string& path) {
+  if (!hdf5::File::is_hdf5(path))
+    return false;
+  try {
+    const hdf5::File f = hdf5::File::open(path);
+    return f.has_attribute("kind") && f.get_string("kind") == sweep_kind;
+  } catch (const hdf5::Error&) {
+    return false;
+  }
+}
+
+SweepContents read_sweep_file(const std::string& path) {
+  if (!std::filesystem::exists(path))
+    throw InputError(fmt::format("{} does not exist", path));
+  if (!is_sweep_file(path))
+    throw InputError(fmt::format("{} is not a bijam sweep file", path));
+  try {
+    const hdf5::File f = hdf5::File::open(path);
+    if (f.get_int64("schema") != sweep_schema)
+      throw InputError(fmt::format("{} has sweep schema {}; this bijam reads schema {}", path,
+                                   f.get_int64("schema"), sweep_schema));
+    SweepContents c;
+    c.header.grid_text = f.get_string("grid_text");
+    c.header.grid_hash = f.get_string("grid_hash");
+    c.header.grid_path = f.get_string("grid_path");
+    c.header.backend = f.get_string("backend");
+    c.header.shard = f.get_string("shard");
+    c.header.grid_tasks = static_cast<std::size_t>(f.get_int64("grid_tasks"));
+    c.rows = read_table(f.open_group("table"));
+    return c;
+  } catch (const hdf5::Error& e) {
+    throw InputError(fmt::format("{} is damaged: {}", path, e.what()));
+  }
+}
+
+RunResult read_sweep_run(const std::string& path, std::size_t task) {
+  const hdf5::File f = hdf5::File::open(path);
+  if (!f.has_group("runs") || !f.open_group("runs").has_group(run_group_name(task)))
+    throw InputError(fmt::format("{} holds no stored run for task {}", path, task));
+  return read_run(f.open_group("runs").open_group(run_group_name(task)));
+}
+
+} // namespace bijam

@@ -1,0 +1,273 @@
+#include "sweeps/sweep_runner.hpp"
+
+#include "backbone/run_record.hpp"
+#include "packing/error.hpp"
+#include "sweeps/results_table.hpp"
+#include "sweeps/sweep_file.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+namespace bijam {
+
+namespace fs = std::filesystem;
+
+std::string sweep_parts_dir(const std::string& output) {
+  return output + ".parts";
+}
+
+namespace {
+
+std::string part_path(const std::string& dir, std::size_t task) {
+  return fmt::format("{}/{}.h5", dir, run_group_name(task));
+}
+std::string failure_path(const std::string& dir, std::size_t task) {
+  return fmt::format("{}/{}.failed", dir, run_group_name(task));
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out)
+      throw InputError(fmt::format("cannot write {}", temp));
+  }
+  fs::rename(temp, path);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string duration(double s) {
+  if (!(s >= 0.0) || s > 1e8)
+    return "?";
+  const auto t = static_cast<long>(s + 0.5);
+  if (t >= 3600)
+    return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
+  if (t >= 60)
+    return fmt::format("{}m{:02d}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+struct Finished {
+  TableRow row;
+  std::string source; // where the full run lives: a part file or "output#task"; empty if none
+};
+
+} // namespace
+
+SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
+                      const RunArgumentParser& parse) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Task> all = grid_tasks(grid);
+  std::vector<Task> tasks;
+  for (const Task& t : all)
+    if (!options.shard || options.shard->holds(t.index))
+      tasks.push_back(t);
+  if (tasks.empty())
+    throw InputError(fmt::format("shard {} of this grid holds no task (the grid has {})",
+                                 options.shard->spec(), all.size()));
+  if (options.jobs < 1)
+    throw InputError("--jobs must be at least 1");
+
+  // Every task's options are checked before anything is written.
+  std::map<std::size_t, RunSpec> specs;
+  for (const Task& t : tasks) {
+    try {
+      specs.emplace(t.index, parse(t.run_arguments(grid)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("grid task {} (delta = {}, {} = {}, seed {}): {}", t.index,
+                                   t.delta, grid.composition_key, t.composition, t.seed, e.what()));
+    }
+  }
+
+  SweepHeader header{
+      grid.text, grid.hash, grid.path, grid.backend, options.shard ? options.shard->spec() : "all",
+      all.size()};
+  const std::string& output = options.output;
+  const std::string parts = sweep_parts_dir(output);
+  std::map<std::size_t, Finished> done;
+  const bool parts_existed = fs::exists(parts);
+  bool output_has_runs = false;
+
+  if (fs::exists(output) || parts_existed) {
+    if (!options.resume)
+      throw InputError(fmt::format("{} already exists: pass --resume to continue that sweep, or "
+                                   "choose another output",
+                                   fs::exists(output) ? output : parts));
+    if (fs::exists(output)) {
+      const SweepContents old = read_sweep_file(output);
+      if (old.header.grid_hash != grid.hash)
+        throw InputError(fmt::format("{} was made from another grid (hash {}, this grid {}): "
+                                     "resume it with the grid file it was made from",
+                                     output, old.header.grid_hash, grid.hash));
+      if (old.header.shard != header.shard)
+        throw InputError(
+            fmt::format("{} holds shard {}, not {}", output, old.header.shard, header.shard));
+      output_has_runs = hdf5::File::open(output).has_group("runs");
+      for (const TableRow& r : old.rows)
+        done[r.task] = Finished{r, output_has_runs && r.status != "failed"
+                                       ? fmt::format("{}#{}", output, r.task)
+                                       : std::string()};
+    }
+    if (fs::exists(parts)) {
+      const std::string marker = parts + "/grid_hash";
+      if (fs::exists(marker) && read_text(marker) != grid.hash)
+        throw InputError(fmt::format("{} holds runs of another grid: resume it with the grid "
+                                     "file it was made from",
+                                     parts));
+    }
+  }
+
+  // Parts are the record of every finished packing; leftovers of a write that a
+  // kill interrupted are removed.
+  if (parts_existed)
+    for (const auto& entry : fs::directory_iterator(parts)) {
+      const std::string name = entry.path().filename().string();
+      if (name.find(".tmp-") != std::string::npos) {
+        fs::remove(entry.path());
+        continue;
+      }
+      if (name.rfind("task-", 0) != 0)
+        continue;
+      const std::size_t task = std::stoul(name.substr(5, 6));
+      const auto it =
+          std::find_if(tasks.begin(), tasks.end(), [&](const Task& t) { return t.index == task; });
+      if (it == tasks.end())
+        continue;
+      if (name.ends_with(".failed"))
+        done[task] = Finished{row_from_failure(*it, grid, read_text(entry.path().string())), ""};
+      else if (name.ends_with(".h5"))
+        done[task] = Finished{row_from_result(*it, read_run_file(entry.path().string())),
+                              entry.path().string()};
+    }
+
+  std::vector<const Task*> todo;
+  for (const Task& t : tasks)
+    if (!done.count(t.index))
+      todo.push_back(&t);
+  if (!todo.empty() && output_has_runs)
+    throw InputError(fmt::format("{} is a gathered (finished or merged) sweep file with tasks "
+                                 "missing: rerun the missing tasks into a new file and merge",
+                                 output));
+  if (!todo.empty()) {
+    fs::create_directories(parts);
+    write_text_atomically(parts + "/grid_hash", grid.hash);
+  }
+
+  SweepReport report;
+  report.tasks = tasks.size();
+  report.already_done = tasks.size() - todo.size();
+  auto say = [&](const std::string& line) {
+    if (options.progress)
+      options.progress(line);
+  };
+  say(fmt::format("sweep: {} tasks{}, {} already done, {} to run on {} job(s)", tasks.size(),
+                  options.shard ? " in shard " + options.shard->spec() : "", report.already_done,
+                  todo.size(), options.jobs));
+
+  std::mutex lock; // HDF5 (a serial build) and the shared tables
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr fatal;
+  auto rows_in_order = [&] {
+    std::vector<TableRow> rows;
+    for (const auto& [task, f] : done)
+      rows.push_back(f.row);
+    return rows;
+  };
+  auto failed_count = [&] {
+    std::size_t n = 0;
+    for (const auto& [task, f] : done)
+      n += f.row.status == "failed";
+    return n;
+  };
+
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t k = next++;
+      if (k >= todo.size())
+        return;
+      {
+        std::lock_guard<std::mutex> g(lock);
+        if (fatal)
+          return;
+      }
+      const Task& task = *todo[k];
+      std::optional<RunResult> result;
+      std::string error;
+      try {
+        result = execute(specs.at(task.index));
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      std::lock_guard<std::mutex> g(lock);
+      try {
+        if (result) {
+          const std::string path = part_path(parts, task.index);
+          write_run_file(path, *result);
+          done[task.index] = Finished{row_from_result(task, *result), path};
+        } else {
+          write_text_atomically(failure_path(parts, task.index), error);
+          done[task.index] = Finished{row_from_failure(task, grid, error), ""};
+        }
+        ++report.ran;
+        write_sweep_file(output, header, rows_in_order());
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const std::size_t remaining = todo.size() - report.ran;
+        say(fmt::format(
+            "sweep: {}/{} done, {} failed, elapsed {}, ETA {}{}", done.size(), tasks.size(),
+            failed_count(), duration(elapsed),
+            duration(elapsed / static_cast<double>(report.ran) * static_cast<double>(remaining)),
+            error.empty() ? "" : fmt::format(" (task {} failed: {})", task.index, error)));
+      } catch (...) {
+        fatal = std::current_exception();
+        return;
+      }
+    }
+  };
+
+  std::vector<std::thread> pool;
+  const std::size_t jobs = std::min(options.jobs, std::max<std::size_t>(todo.size(), 1));
+  for (std::size_t j = 0; j < jobs; ++j)
+    pool.emplace_back(worker);
+  for (auto& t : pool)
+    t.join();
+  if (fatal)
+    std::rethrow_exception(fatal);
+
+  // Everything is done: gather the runs into the output and drop the parts.
+  std::vector<std::string> sources;
+  for (const auto& [task, f] : done)
+    sources.push_back(options.traces ? f.source : std::string());
+  const bool any_source =
+      std::any_of(sources.begin(), sources.end(), [](const std::string& s) { return !s.empty(); });
+  if (report.ran > 0 || parts_existed) {
+    write_sweep_file(output, header, rows_in_order(),
+                     any_source ? sources : std::vector<std::string>{});
+    fs::remove_all(parts);
+  }
+  report.failed = failed_count();
+  report.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  say(fmt::format("sweep: ran {} task(s) this time, {} failed in all, {} wall", report.ran,
+                  report.failed, duration(report.wall_seconds)));
+  return report;
+}
+
+} // namespace bijam

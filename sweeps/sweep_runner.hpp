@@ -1,0 +1,43 @@
+#pragma once
+
+#include "sweeps/grid.hpp"
+#include "sweeps/run_spec.hpp"
+#include "sweeps/shard.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace bijam {
+
+struct SweepOptions {
+  std::string output;
+  std::size_t jobs = 1;
+  bool resume = false;
+  std::optional<Shard> shard;
+  bool traces = true; // store each run's traces and transition states in the output
+  std::function<void(const std::string&)> progress;
+};
+
+struct SweepReport {
+  std::size_t tasks = 0;        // in this sweep (its shard)
+  std::size_t already_done = 0; // found finished when it started
+  std::size_t ran = 0;          // run this time
+  std::size_t failed = 0;       // of all tasks, failed
+  double wall_seconds = 0.0;
+};
+
+// Runs every task of the grid (or of its shard) not yet finished, `jobs` at a
+// time. Each finished packing is written at once, atomically, to
+// OUTPUT.parts/task-NNNNNN.h5 and the table in OUTPUT is rewritten, so a kill at
+// any moment loses only the packings in flight; --resume picks up exactly those.
+// When every task is done the runs are gathered into OUTPUT and the parts removed.
+// Bad input (grid, arguments, resume onto another grid) throws InputError before
+// anything is written.
+SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
+                      const RunArgumentParser& parse);
+
+std::string sweep_parts_dir(const std::string& output);
+
+} // namespace bijam
