@@ -140,8 +140,14 @@ herr_t collect_attr(hid_t, const char* name, const H5A_info_t*, void* data) {
 
 } // namespace
 
+// The library is built thread-safe, and then the setting is per thread: a
+// thread that only reads through groups opened elsewhere has to switch it off too.
 void silence_error_printing() {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  thread_local bool silenced = false;
+  if (!silenced) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    silenced = true;
+  }
 }
 
 // ---- Handle -----------------------------------------------------------------
@@ -179,6 +185,7 @@ void Handle::close(const std::string& what) {
 // ---- groups -----------------------------------------------------------------
 
 Group Group::create_group(std::string_view name) {
+  silence_error_printing();
   const std::string p = join(path_, name);
   Handle gcpl = group_creation_plist();
   hid_t g = H5Gcreate2(id(), z(name).c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT);
@@ -186,6 +193,7 @@ Group Group::create_group(std::string_view name) {
 }
 
 Group Group::open_group(std::string_view name) const {
+  silence_error_printing();
   const std::string p = join(path_, name);
   if (!has_group(name))
     throw Error("no group " + p);
@@ -210,6 +218,7 @@ bool Group::has_group(std::string_view name) const {
 }
 
 std::vector<std::string> Group::links() const {
+  silence_error_printing();
   std::vector<std::string> out;
   hsize_t idx = 0;
   if (H5Literate(id(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, collect_link, &out) >= 0)
@@ -300,6 +309,7 @@ bool Group::has_attribute(std::string_view name) const {
 }
 
 AttributeKind Group::attribute_kind(std::string_view name) const {
+  silence_error_printing();
   OpenAttribute a = open_attribute(id(), path_, name);
   switch (a.cls) {
   case H5T_FLOAT:
@@ -326,6 +336,7 @@ AttributeKind Group::attribute_kind(std::string_view name) const {
 }
 
 std::vector<std::string> Group::attribute_names() const {
+  silence_error_printing();
   std::vector<std::string> out;
   hsize_t idx = 0;
   if (H5Aiterate2(id(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, collect_attr, &out) >= 0)
