@@ -1,0 +1,101 @@
+#include "packing/error.hpp"
+#include "sweeps/grid.hpp"
+#include "sweeps/shard.hpp"
+
+#include <catch2/catch.hpp>
+#include <set>
+
+using namespace bijam;
+
+TEST_CASE("grid files give lists, ranges, seeds and options", "[sweeps]") {
+  const Grid g = parse_grid(R"(
+backend = "fire"
+N = 200
+delta = [0.15, 0.5]
+xs = { from = 0.05, to = 0.2, step = 0.05 }
+realisations = 3
+[options]
+contact = "harmonic"
+phi-max = 0.9
+)",
+                            "test.toml");
+  CHECK(g.n == 200);
+  CHECK(g.deltas == std::vector<double>{0.15, 0.5});
+  CHECK(g.compositions == std::vector<double>{0.05, 0.1, 0.15, 0.2});
+  CHECK(g.seeds == std::vector<std::uint64_t>{1, 2, 3});
+  REQUIRE(g.options.size() == 2);
+  CHECK(g.options[0] == std::make_pair(std::string("contact"), std::string("harmonic")));
+  const auto tasks = grid_tasks(g);
+  REQUIRE(tasks.size() == 2 * 4 * 3);
+  // Stable order: delta outermost, then composition, then seed.
+  CHECK(tasks[0].delta == 0.15);
+  CHECK(tasks[0].seed == 1);
+  CHECK(tasks[2].seed == 3);
+  CHECK(tasks[3].composition == 0.1);
+  CHECK(tasks[12].delta == 0.5);
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+    CHECK(tasks[k].index == k);
+  const auto args = tasks[5].run_arguments(g);
+  CHECK(std::find(args.begin(), args.end(), "--phi-max") != args.end());
+  CHECK(std::find(args.begin(), args.end(), "--xs") != args.end());
+}
+
+TEST_CASE("the paper's preset is the paper's grid", "[sweeps]") {
+  const Grid g = load_grid(std::string(BIJAM_SOURCE_DIR) + "/sweeps/paper.toml");
+  CHECK(g.deltas.size() == 16);
+  CHECK(g.compositions.size() == 20);
+  CHECK(g.compositions.front() == 0.05);
+  CHECK(g.compositions.back() == 1.0);
+  CHECK(g.seeds.size() == 3);
+  CHECK(g.n == 5000);
+  CHECK(grid_tasks(g).size() == 960);
+  CHECK(g.hash.size() == 16);
+  const Grid q = load_grid(std::string(BIJAM_SOURCE_DIR) + "/sweeps/quick.toml");
+  CHECK(grid_tasks(q).size() > 4);
+}
+
+TEST_CASE("bad grid files are refused with a line naming the problem", "[sweeps]") {
+  auto message = [](const std::string& text) {
+    try {
+      parse_grid(text, "bad.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(message("delta = [0.5\n"), Catch::Contains("does not parse"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\ncolour = 3\n"), Catch::Contains("colour"));
+  CHECK_THAT(message("delta = []\nxs = [0.1]\n"), Catch::Contains("empty"));
+  CHECK_THAT(message("delta = [1.5]\nxs = [0.1]\n"), Catch::Contains("outside (0, 1]"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [1.1]\n"), Catch::Contains("outside [0, 1]"));
+  CHECK_THAT(message("delta = [0.5]\n"), Catch::Contains("xs or fn"));
+  CHECK_THAT(message("xs = [0.5]\n"), Catch::Contains("delta is missing"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nfn = [0.1]\n"), Catch::Contains("one of xs"));
+  CHECK_THAT(message("delta = {from = 0.1, to = 0.5}\nxs = [0.1]\n"), Catch::Contains("step"));
+  CHECK_THAT(message("delta = {from = 0.5, to = 0.1, step = 0.1}\nxs = [0.1]\n"),
+             Catch::Contains("to >= from"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nbackend = \"lammps\"\n"), Catch::Contains("backend"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nN = 1\n"), Catch::Contains("N must"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nrealisations = 0\n"), Catch::Contains("realisations"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [\"a\"]\n"), Catch::Contains("number"));
+}
+
+TEST_CASE("shards cover every task exactly once", "[sweeps]") {
+  for (std::size_t n : {1, 2, 3, 7, 64, 100}) {
+    std::vector<int> owner(250, 0);
+    for (std::size_t k = 1; k <= n; ++k) {
+      const Shard s = parse_shard(std::to_string(k) + "/" + std::to_string(n));
+      for (std::size_t t = 0; t < owner.size(); ++t)
+        owner[t] += s.holds(t);
+    }
+    for (int o : owner)
+      CHECK(o == 1);
+  }
+}
+
+TEST_CASE("bad shard specs are refused", "[sweeps]") {
+  for (const char* bad : {"0/4", "5/4", "4", "/4", "a/b", "1/0", "1/4x", "-1/4", ""})
+    CHECK_THROWS_AS(parse_shard(bad), InputError);
+  CHECK(parse_shard("3/64").k == 3);
+  CHECK(parse_shard("3/64").n == 64);
+}
