@@ -150,10 +150,9 @@ bool NeighbourList::needs_rebuild(const Packing& p) const {
   const double limit2 = limit * limit;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
-    double du = p.pos[2 * i] * inv_box - reduced_at_build_[2 * i];
-    double dv = p.pos[2 * i + 1] * inv_box - reduced_at_build_[2 * i + 1];
-    du -= std::nearbyint(du);
-    dv -= std::nearbyint(dv);
+    const double du = minimum_image(p.pos[2 * i] * inv_box - reduced_at_build_[2 * i], 1.0, 1.0);
+    const double dv =
+        minimum_image(p.pos[2 * i + 1] * inv_box - reduced_at_build_[2 * i + 1], 1.0, 1.0);
     if (du * du + dv * dv > limit2)
       return true;
   }

@@ -29,8 +29,11 @@ struct Packing {
 
 double box_for_phi(double disk_area, double phi);
 
+// Rounds by truncation (cvttsd2si) rather than nearbyint, which without SSE4.1
+// is a library call and was a tenth of the force loop's time.
 inline double minimum_image(double d, double box, double inv_box) {
-  return d - box * __builtin_nearbyint(d * inv_box);
+  const double s = d * inv_box;
+  return d - box * static_cast<double>(static_cast<std::int64_t>(s + (s >= 0.0 ? 0.5 : -0.5)));
 }
 
 // Disks of each species laid out in a box of packing fraction phi, without positions.
