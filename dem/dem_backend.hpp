@@ -2,6 +2,7 @@
 
 #include "backbone/run_request.hpp"
 #include "backbone/run_result.hpp"
+#include "dem/instability.hpp"
 
 #include <string>
 
@@ -12,19 +13,48 @@ enum class DampingRegime {
   Overdamped, // strong background damping, of order 1/t_c: quasi-static motion
 };
 
+// Units: d_L = 1, m_L = 1 (mass proportional to area), the law's constant (k or
+// E*) = 1; times and rates in t_c, the undamped head-on collision time of two
+// large disks (Hertz: at a largest overlap of reference_strain d_L). Energies are
+// in the law's units (k d_L^2, E* d_L^3), the same as the trace's elastic energy.
 struct DemSettings {
   double rate = 1e-4;             // peak compression rate eps_dot * t_c (dimensionless)
   double decompression_ratio = 2; // decompression this many times slower (the paper's 2:1)
   double restitution = 0.9;       // e in (0, 1]
   DampingRegime damping = DampingRegime::Paper;
-  double background_damping = 0;  // in units of 1/t_c; 0: the regime's default
-  int steps_per_collision = 50;   // dt = t_c / n
-  double v0 = 1e-2;               // initial velocities uniform in [-v0, v0] (units d_L / t_c)
+  double background_damping = 0; // in units of 1/t_c; 0: the regime's default
+  int steps_per_collision = 50;  // dt = t_c / n
+  double v0 = 1e-2;              // initial velocities uniform in [-v0, v0] (units d_L / t_c)
   double relax_kinetic_threshold = 1e-12; // stage II ends below this KE per particle
-  double sample_dphi = 1e-4;      // trace spacing in phi along stages III and IV
+  double sample_dphi = 1e-4;              // trace spacing in phi along stages III and IV
+
+  // Rates are eps_dot = |dL/dt| / L(phi0), peak values of the cosine ramps.
+  double compaction_rate = 1e-3; // stage I (phi_init -> phi0) peak rate
+  // Background damping of the paper regime while relaxing (stage II), 1/t_c; the
+  // overdamped regime uses its background damping in every stage.
+  double relax_damping = 0.1;
+  double relax_max_time = 1e5; // stage II gives up (converged = false) after this, in t_c
+  // Collision times (and so dt) are taken at a largest overlap of this fraction of
+  // the pair's contact distance r_i + r_j (Hertz; harmonic ones do not depend on it).
+  double reference_strain = 0.1;
+  // Stop (DemInstability) once an overlap exceeds this fraction of the smaller
+  // diameter of its pair, from stage II on; 0 disables it. Stage I starts from a
+  // random configuration whose overlaps are arbitrary by construction.
+  double overlap_guard = 0.5;
+  // Rigidity on the decompression branch: pressure above this (law units, force
+  // per length); 0 takes the law's default (dem_default_pressure_threshold).
+  double pressure_threshold = 0;
+  int persistence = 3; // consecutive unjammed samples that end the rigid stretch
 };
 
-// The paper's four-stage protocol (Supplemental Material, Sec. I).
+// Everything run_dem would reject (InputError), checked before any work.
+void check_dem_settings(const RunRequest& request, const DemSettings& settings);
+
+// The pressure threshold used when DemSettings::pressure_threshold is 0.
+double dem_default_pressure_threshold(const std::string& contact);
+
+// The paper's four-stage protocol (Supplemental Material, Sec. I). Throws
+// InputError for bad settings and DemInstability if the integration blows up.
 RunResult run_dem(const RunRequest& request, const DemSettings& settings);
 
 } // namespace bijam

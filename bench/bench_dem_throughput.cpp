@@ -1,0 +1,140 @@
+// Throughput of the DEM step (particle-steps per wall second, one core) on dense
+// Hertzian packings at phi ~ 0.85 with Verlet lists, as the issue specifies:
+// N = 5000, delta = 0.9 and 0.1 at X_S = 0.5, and the 50:50 mixture (delta = 1/1.4).
+//
+//   bench_dem_throughput [N] [steps] [--write-lammps PREFIX]
+//
+// With --write-lammps, each prepared configuration is also written as PREFIX_<case>.data
+// (LAMMPS atom_style sphere) with PREFIX_<case>.vel holding the dt, skin and step count,
+// for bench/lammps_compare.sh.
+#include "dem/contact_damping.hpp"
+#include "dem/dem_system.hpp"
+#include "dem/dem_units.hpp"
+#include "packing/composition.hpp"
+#include "packing/initial_configuration.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <numbers>
+#include <string>
+
+using namespace bijam;
+
+namespace {
+
+struct Case {
+  const char* name;
+  Composition composition;
+};
+
+// A dense packing at phi without the arbitrary overlaps of a random placement:
+// random at a low phi, then compressed to phi under strong drag and relaxed.
+DemSystem prepare(const Composition& c, double phi, std::uint64_t seed, double& dt) {
+  const ContactLaw law = Hertz{};
+  Packing p = random_packing(c, 0.5, seed);
+  const double skin = default_skin(p);
+  const DemTimescales ts = dem_timescales(law, p, 0.1);
+  dt = ts.t_c_min / 50.0;
+  DemSystem sys(p, std::vector<double>(2 * p.size(), 0.0), law, calibrated_psi(law, 0.9), skin);
+  sys.set_dt(dt);
+  sys.set_drag(2.0 / ts.t_c);
+  const double l0 = sys.packing().box;
+  const double l1 = box_for_phi(sys.packing().disk_area(), phi);
+  struct Ramp {
+    double l0, l1, t1;
+    double box(double t) const { return t >= t1 ? l1 : l0 + (l1 - l0) * t / t1; }
+    double strain_rate(double t) const { return t >= t1 ? 0.0 : (l1 - l0) / t1 / box(t); }
+  } ramp{l0, l1, 300.0 * ts.t_c};
+  sys.advance(static_cast<std::size_t>(400.0 * ts.t_c / dt), ramp, [] { return false; });
+  sys.set_drag(0.0);
+  return sys;
+}
+
+void write_lammps(const std::string& prefix, const char* name, const DemSystem& sys, double dt,
+                  std::size_t steps) {
+  const Packing& p = sys.packing();
+  const std::string data = fmt::format("{}_{}.data", prefix, name);
+  std::FILE* f = std::fopen(data.c_str(), "w");
+  if (!f) {
+    std::perror(data.c_str());
+    std::exit(1);
+  }
+  // Masses follow bijam (m = 4 r^2, m_L = 1): LAMMPS sphere density in 2D is per
+  // area, so rho = m / (pi r^2) = 4 / pi for every disk.
+  std::fprintf(f, "bijam configuration %s\n\n%zu atoms\n1 atom types\n\n", name, p.size());
+  std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", p.box,
+               p.box);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.pos[2 * i] - p.box * std::floor(p.pos[2 * i] / p.box);
+    const double y = p.pos[2 * i + 1] - p.box * std::floor(p.pos[2 * i + 1] / p.box);
+    std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g 0\n", i + 1, 2.0 * p.radius[i],
+                 4.0 / std::numbers::pi, x, y);
+  }
+  std::fprintf(f, "\nVelocities\n\n");
+  for (std::size_t i = 0; i < p.size(); ++i)
+    std::fprintf(f, "%zu %.17g %.17g 0 0 0 0\n", i + 1, sys.velocities()[2 * i],
+                 sys.velocities()[2 * i + 1]);
+  std::fclose(f);
+  const std::string info = fmt::format("{}_{}.vars", prefix, name);
+  f = std::fopen(info.c_str(), "w");
+  std::fprintf(f, "dt %.17g\nskin %.17g\nsteps %zu\nN %zu\n", dt, sys.neighbours().skin(), steps,
+               p.size());
+  std::fclose(f);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::size_t n = 5000;
+  std::size_t steps = 4000;
+  std::string lammps_prefix;
+  int positional = 0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--write-lammps" && a + 1 < argc)
+      lammps_prefix = argv[++a];
+    else if (positional++ == 0)
+      n = std::strtoul(argv[a], nullptr, 10);
+    else
+      steps = std::strtoul(argv[a], nullptr, 10);
+  }
+  const Case cases[] = {
+      {"delta0.9_xs0.5", composition_from_xs(0.9, 0.5, n)},
+      {"delta0.1_xs0.5", composition_from_xs(0.1, 0.5, n)},
+      {"mix50_50", composition_from_fn(1.0 / 1.4, 0.5, n)},
+  };
+  std::printf("%-16s %6s %6s %8s %10s %8s %10s %14s\n", "case", "N_L", "N_S", "phi", "pairs/N", "Z",
+              "rebuilds", "Mparticle-st/s");
+  double per_particle[3] = {0, 0, 0};
+  int k = 0;
+  for (const Case& c : cases) {
+    double dt = 0.0;
+    DemSystem sys = prepare(c.composition, 0.85, 7, dt);
+    // Vibrations to integrate: velocities of a warm packing, not a frozen one.
+    {
+      const auto v = random_velocities(sys.packing().size(), 1e-4, 11);
+      sys.reset(sys.packing().pos, sys.packing().box, v);
+    }
+    if (!lammps_prefix.empty())
+      write_lammps(lammps_prefix, c.name, sys, dt, steps);
+    const std::size_t builds0 = sys.neighbours().builds();
+    const FixedBox box{sys.packing().box};
+    const auto t0 = std::chrono::steady_clock::now();
+    sys.advance(steps, box, [] { return false; });
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = static_cast<double>(n) * static_cast<double>(steps) / wall;
+    per_particle[k++] = rate;
+    std::printf("%-16s %6zu %6zu %8.4f %10.2f %8.3f %10zu %14.2f\n", c.name, c.composition.n_large,
+                c.composition.n_small, sys.phi(),
+                static_cast<double>(sys.neighbours().pairs().size()) / static_cast<double>(n),
+                2.0 * static_cast<double>(sys.totals().contacts) / static_cast<double>(n),
+                sys.neighbours().builds() - builds0, rate / 1e6);
+  }
+  std::printf("slowdown delta 0.1 vs 0.9 per particle-step: %.3f\n",
+              per_particle[0] / per_particle[1]);
+  return 0;
+}

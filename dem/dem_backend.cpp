@@ -1,0 +1,428 @@
+#include "dem/dem_backend.hpp"
+
+#include "backbone/state.hpp"
+#include "backbone/transitions.hpp"
+#include "dem/box_motion.hpp"
+#include "dem/contact_damping.hpp"
+#include "dem/dem_system.hpp"
+#include "dem/dem_units.hpp"
+#include "packing/error.hpp"
+#include "packing/initial_configuration.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace bijam {
+
+namespace {
+
+const char* regime_name(DampingRegime d) {
+  return d == DampingRegime::Overdamped ? "overdamped" : "paper";
+}
+
+bool finite_in(double x, double lo, double hi) {
+  return std::isfinite(x) && x >= lo && x <= hi;
+}
+
+// One branch (stage III or IV) as it is sampled, keeping the positions of the
+// samples a transition can sit on. The locator puts phi_J1 (phi_J2) on the last
+// sample before the rigidity (the n_S criterion) first fails for good, read down
+// the branch, so every such sample is one whose successor differs from it in one
+// of those flags, or the last one; keeping exactly those (and their successors)
+// lets the full states be captured afterwards without storing every sample.
+class BranchRecorder {
+public:
+  BranchRecorder(std::string branch, const LocatorOptions& loc, bool keep)
+      : loc_(loc), keep_(keep) {
+    trace.branch = std::move(branch);
+  }
+
+  struct Snapshot {
+    std::size_t index;
+    std::vector<double> pos;
+    double box;
+    double kinetic;
+  };
+
+  void add(const StateObservables& s, const DemSystem& sys) {
+    const std::size_t index = trace.states.size();
+    trace.states.push_back(s);
+    if (!keep_)
+      return;
+    const std::array<bool, 3> flags{is_rigid(s, loc_), s.n_small >= loc_.ns_threshold,
+                                    s.n_small_of_all >= loc_.ns_threshold};
+    if (index == 0 || flags != prev_flags_) {
+      if (index > 0)
+        keep(prev_);
+      keep({index, sys.packing().pos, sys.packing().box, sys.kinetic_energy()});
+    }
+    prev_flags_ = flags;
+    prev_.index = index;
+    prev_.pos.assign(sys.packing().pos.begin(), sys.packing().pos.end());
+    prev_.box = sys.packing().box;
+    prev_.kinetic = sys.kinetic_energy();
+  }
+
+  void finish() {
+    if (keep_ && !trace.states.empty())
+      keep(prev_);
+  }
+
+  const Snapshot* find(std::size_t index) const {
+    for (const auto& s : kept_)
+      if (s.index == index)
+        return &s;
+    return nullptr;
+  }
+
+  Trace trace;
+
+private:
+  void keep(const Snapshot& s) {
+    if (!find(s.index))
+      kept_.push_back(s);
+  }
+
+  LocatorOptions loc_;
+  bool keep_;
+  std::array<bool, 3> prev_flags_{};
+  Snapshot prev_{};
+  std::vector<Snapshot> kept_;
+};
+
+struct StageRecord {
+  const char* name;
+  double phi_start = 0.0, phi_end = 0.0;
+  double duration = 0.0; // t_c
+  std::size_t steps = 0;
+  double dt = 0.0;   // t_c
+  double drag = 0.0; // 1/t_c
+};
+
+} // namespace
+
+double dem_default_pressure_threshold(const std::string& contact) {
+  return contact == "hertz" ? 1e-7 : 2e-5;
+}
+
+void check_dem_settings(const RunRequest& r, const DemSettings& s) {
+  if (!(r.phi_init > 0.0 && r.phi_init < r.phi0 && r.phi0 < r.phi_max && r.phi_max < 1.0))
+    throw InputError(fmt::format("packing fractions must satisfy 0 < phi_init < phi0 < phi_max < 1 "
+                                 "(got {}, {}, {})",
+                                 r.phi_init, r.phi0, r.phi_max));
+  contact_law_from_name(r.contact);
+  // A peak rate of 0.1 / t_c moves the box by a tenth of its size per collision:
+  // nothing at or above that is a compression the contacts can follow.
+  if (!finite_in(s.rate, 1e-300, 0.1) || s.rate <= 0.0)
+    throw InputError(fmt::format("rate = {} must lie in (0, 0.1] (eps_dot t_c)", s.rate));
+  if (!finite_in(s.compaction_rate, 1e-300, 0.1) || s.compaction_rate <= 0.0)
+    throw InputError(
+        fmt::format("compaction rate = {} must lie in (0, 0.1] (eps_dot t_c)", s.compaction_rate));
+  if (!finite_in(s.decompression_ratio, 1e-3, 1e3))
+    throw InputError(
+        fmt::format("decompression ratio = {} must lie in [1e-3, 1e3]", s.decompression_ratio));
+  if (!(s.restitution > 0.0 && s.restitution <= 1.0))
+    throw InputError(fmt::format("restitution e = {} must lie in (0, 1]", s.restitution));
+  if (!finite_in(s.background_damping, 0.0, 1e3))
+    throw InputError(
+        fmt::format("background damping = {} must lie in [0, 1e3] (1/t_c)", s.background_damping));
+  if (!finite_in(s.relax_damping, 0.0, 1e3))
+    throw InputError(
+        fmt::format("relaxation damping = {} must lie in [0, 1e3] (1/t_c)", s.relax_damping));
+  // Fewer than 10 steps per collision does not resolve a contact (Verlet itself is
+  // unstable near 2 steps per oscillation period); beyond 1e5 a run never ends.
+  if (s.steps_per_collision < 10 || s.steps_per_collision > 100000)
+    throw InputError(fmt::format("steps per collision = {} must lie in [10, 100000] (dt = t_c / n)",
+                                 s.steps_per_collision));
+  if (!finite_in(s.v0, 0.0, 1e3))
+    throw InputError(fmt::format("v0 = {} must lie in [0, 1e3] (d_L / t_c)", s.v0));
+  if (!(s.relax_kinetic_threshold > 0.0) || !std::isfinite(s.relax_kinetic_threshold))
+    throw InputError(fmt::format("relaxation kinetic-energy threshold = {} must be positive",
+                                 s.relax_kinetic_threshold));
+  if (!finite_in(s.relax_max_time, 1e-300, 1e9) || s.relax_max_time <= 0.0)
+    throw InputError(
+        fmt::format("relaxation time limit = {} must lie in (0, 1e9] t_c", s.relax_max_time));
+  if (!(s.sample_dphi > 0.0 && s.sample_dphi <= r.phi_max - r.phi0))
+    throw InputError(fmt::format("sample spacing = {} must be positive and at most phi_max - phi0",
+                                 s.sample_dphi));
+  if (!finite_in(s.reference_strain, 1e-6, 0.5) || s.reference_strain <= 0.0)
+    throw InputError(fmt::format("reference strain = {} must lie in (0, 0.5]", s.reference_strain));
+  if (!finite_in(s.overlap_guard, 0.0, 2.0))
+    throw InputError(
+        fmt::format("overlap guard = {} must lie in [0, 2] (0: off)", s.overlap_guard));
+  if (!finite_in(s.pressure_threshold, 0.0, 1e300))
+    throw InputError(
+        fmt::format("pressure threshold = {} must be at least 0", s.pressure_threshold));
+  if (s.persistence < 1)
+    throw InputError(fmt::format("persistence = {} must be at least 1", s.persistence));
+}
+
+RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
+  check_dem_settings(request, settings);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ContactLaw law = contact_law_from_name(request.contact);
+  auto say = [&](const std::string& line) {
+    if (request.progress)
+      request.progress(line);
+  };
+
+  Packing packing = request.initial
+                        ? *request.initial
+                        : random_packing(request.composition, request.phi_init, request.seed);
+  if (request.initial)
+    packing.set_phi(request.phi_init);
+  const std::size_t n = packing.size();
+  const double skin = request.skin > 0.0 ? request.skin : default_skin(packing);
+  // Fail on a box too small for the densest state before any work is done.
+  {
+    Packing densest = packing;
+    densest.set_phi(request.phi_max);
+    NeighbourList(skin).build(densest);
+  }
+
+  const DemTimescales ts = dem_timescales(law, packing, settings.reference_strain);
+  const double tc = ts.t_c;
+  const double dt = ts.t_c_min / settings.steps_per_collision;
+  const double psi = calibrated_psi(law, settings.restitution);
+  const bool overdamped = settings.damping == DampingRegime::Overdamped;
+  const double background =
+      settings.background_damping > 0.0 ? settings.background_damping : (overdamped ? 1.0 : 0.0);
+  const double relax_drag = overdamped ? background : std::max(background, settings.relax_damping);
+
+  std::vector<double> vel = random_velocities(n, settings.v0 / tc, request.seed);
+  // Zero total momentum, so the box's frame is the centre-of-mass frame and no
+  // uniform drift (which contacts cannot damp) survives into the branches.
+  {
+    double px = 0.0, py = 0.0, m = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double mi = 4.0 * packing.radius[i] * packing.radius[i];
+      px += mi * vel[2 * i];
+      py += mi * vel[2 * i + 1];
+      m += mi;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      vel[2 * i] -= px / m;
+      vel[2 * i + 1] -= py / m;
+    }
+  }
+
+  LocatorOptions loc = request.locator;
+  loc.criterion = RigidityCriterion::Pressure;
+  loc.pressure_threshold = settings.pressure_threshold > 0.0
+                               ? settings.pressure_threshold
+                               : dem_default_pressure_threshold(request.contact);
+  loc.persistence = static_cast<std::size_t>(settings.persistence);
+
+  const double area = packing.disk_area();
+  const double l_init = packing.box;
+  const double l0 = box_for_phi(area, request.phi0);
+  const double l_max = box_for_phi(area, request.phi_max);
+
+  DemSystem sys(std::move(packing), std::move(vel), law, psi, skin);
+  std::vector<StageRecord> stages;
+  bool relaxed = true;
+
+  auto observe = [&] {
+    return observe_state(sys.packing(), sys.neighbours(), law, request.network,
+                         sys.kinetic_energy());
+  };
+  auto begin_stage = [&](const char* name, double drag) {
+    StageRecord s;
+    s.name = name;
+    s.phi_start = sys.phi();
+    s.drag = drag;
+    sys.set_stage(name);
+    sys.set_drag(drag / tc);
+    stages.push_back(s);
+    say(fmt::format("dem: stage {} from phi = {:.4f}", name, s.phi_start));
+  };
+  auto end_stage = [&](std::size_t steps, double t_begin) {
+    StageRecord& s = stages.back();
+    s.phi_end = sys.phi();
+    s.steps = steps;
+    s.duration = (sys.time() - t_begin) / tc;
+    s.dt = sys.dt() / tc;
+  };
+  // A cosine ramp in whole steps of at most dt, so it ends on its end point.
+  auto ramp_steps = [&](CosineRamp& ramp) {
+    ramp.t0 = sys.time();
+    const auto steps = static_cast<std::size_t>(std::ceil(ramp.duration / dt - 1e-9));
+    sys.set_dt(ramp.duration / static_cast<double>(steps));
+    return steps;
+  };
+
+  // (I) Random start to phi0. The overlap guard waits for stage II: the random
+  // start overlaps arbitrarily, and the energy it releases is what randomises it.
+  {
+    begin_stage("I", background);
+    sys.set_overlap_guard(0.0);
+    CosineRamp ramp = ramp_at_peak_rate(l_init, l0, l0, settings.compaction_rate / tc, 0.0);
+    const double t_begin = sys.time();
+    const std::size_t steps = ramp_steps(ramp);
+    sys.advance(steps, ramp, [] { return false; });
+    end_stage(steps, t_begin);
+  }
+  sys.set_overlap_guard(settings.overlap_guard);
+
+  // (II) Relaxation at phi0 until the kinetic energy per disk is below the threshold.
+  {
+    begin_stage("II", relax_drag);
+    sys.set_dt(dt);
+    const double t_begin = sys.time();
+    const double limit = settings.relax_kinetic_threshold * static_cast<double>(n);
+    const auto max_steps = static_cast<std::size_t>(std::ceil(settings.relax_max_time * tc / dt));
+    std::size_t steps = 0;
+    if (!(sys.kinetic_energy() < limit))
+      steps = sys.advance(max_steps, FixedBox{l0}, [&] { return sys.kinetic_energy() < limit; });
+    relaxed = sys.kinetic_energy() < limit;
+    end_stage(steps, t_begin);
+  }
+
+  // (III) and (IV): cosine ramps sampled every sample_dphi.
+  auto branch = [&](const char* stage, BranchRecorder& rec, double l_from, double l_to,
+                    double rate) {
+    begin_stage(stage, background);
+    CosineRamp ramp = ramp_at_peak_rate(l_from, l_to, l0, rate / tc, 0.0);
+    const double t_begin = sys.time();
+    const std::size_t steps = ramp_steps(ramp);
+    const double phi_from = sys.phi();
+    const double sign = l_to < l_from ? 1.0 : -1.0; // +1: phi grows
+    const double dphi = settings.sample_dphi;
+    std::size_t next = 1;
+    double next_report = 0.05;
+    if (rec.trace.states.empty())
+      rec.add(observe(), sys);
+    std::size_t done = 0;
+    sys.advance(steps, ramp, [&] {
+      ++done;
+      const double phi = sys.phi();
+      const double progressed = sign * (phi - phi_from);
+      if (progressed >= static_cast<double>(next) * dphi * (1.0 - 1e-12) || done == steps) {
+        rec.add(observe(), sys);
+        while (static_cast<double>(next) * dphi * (1.0 - 1e-12) <= progressed)
+          ++next;
+      }
+      if (progressed >= next_report) {
+        next_report += 0.05;
+        const StateObservables& s = rec.trace.states.back();
+        say(fmt::format("dem: stage {} phi = {:.4f}, P = {:.3e}, KE/N = {:.3e}, n_L = {:.3f}",
+                        stage, s.phi, s.pressure, s.kinetic_per_particle, s.n_large));
+      }
+      return false;
+    });
+    end_stage(steps, t_begin);
+  };
+
+  BranchRecorder compression("compression", loc, false);
+  branch("III", compression, l0, l_max, settings.rate);
+  BranchRecorder decompression("decompression", loc, true);
+  decompression.add(compression.trace.states.back(), sys);
+  branch("IV", decompression, l_max, l0, settings.rate / settings.decompression_ratio);
+  decompression.finish();
+
+  RunResult out;
+  out.backend = "dem";
+  out.contact = contact_law_name(law);
+  out.seed = request.seed;
+  out.composition = request.composition;
+  out.transitions = locate_transitions(decompression.trace, loc);
+  auto capture = [&](std::size_t index) -> std::optional<FullState> {
+    const auto* snap = decompression.find(index);
+    if (!snap) {
+      out.warnings.push_back(fmt::format("no stored configuration for sample {}", index));
+      return std::nullopt;
+    }
+    Packing p = sys.packing();
+    p.pos = snap->pos;
+    p.box = snap->box;
+    p.wrap();
+    NeighbourList list(skin);
+    list.build(p);
+    return capture_state(p, list, law, request.network, snap->kinetic);
+  };
+  if (out.transitions.count > 0)
+    out.state_j1 = capture(out.transitions.index_j1);
+  if (out.transitions.index_j2)
+    out.state_j2 = capture(*out.transitions.index_j2);
+
+  Parameters& p = out.parameters;
+  p.set("backend", std::string("dem"));
+  p.set("contact", out.contact);
+  p.set(out.contact == "hertz" ? "E_star" : "k", 1.0);
+  p.set("seed", static_cast<std::int64_t>(request.seed));
+  p.set("delta", request.composition.delta);
+  p.set("xs_requested", request.composition.xs_requested);
+  p.set("xs", request.composition.xs);
+  p.set("fn", request.composition.fn);
+  p.set("N", static_cast<std::int64_t>(request.composition.total()));
+  p.set("N_L", static_cast<std::int64_t>(request.composition.n_large));
+  p.set("N_S", static_cast<std::int64_t>(request.composition.n_small));
+  p.set("initial_configuration", std::string(request.initial ? "given" : "random"));
+  p.set("phi_init", request.phi_init);
+  p.set("phi0", request.phi0);
+  p.set("phi_max", request.phi_max);
+  p.set("units", std::string("d_L = 1, m_L = 1, law constant = 1; times in t_c"));
+  p.set("rate", settings.rate);
+  p.set("decompression_rate", settings.rate / settings.decompression_ratio);
+  p.set("decompression_ratio", settings.decompression_ratio);
+  p.set("compaction_rate", settings.compaction_rate);
+  p.set("rate_definition", std::string("peak |dL/dt| / L(phi0) times t_c, cosine ramps"));
+  p.set("restitution", settings.restitution);
+  p.set("damping", std::string(regime_name(settings.damping)));
+  p.set("damping_psi", psi);
+  p.set("damping_psi_closed_form", closed_form_psi(law, settings.restitution));
+  p.set("background_damping", background);
+  p.set("relax_damping", relax_drag);
+  p.set("steps_per_collision", static_cast<std::int64_t>(settings.steps_per_collision));
+  p.set("t_c", tc);
+  p.set("t_c_min", ts.t_c_min / tc);
+  p.set("t_c_min_pair", std::string(ts.fastest));
+  p.set("dt", dt / tc);
+  p.set("reference_strain", settings.reference_strain);
+  p.set("reference_overlap", settings.reference_strain);
+  p.set("v0", settings.v0);
+  p.set("relax_kinetic_threshold", settings.relax_kinetic_threshold);
+  p.set("relax_max_time", settings.relax_max_time);
+  p.set("sample_dphi", settings.sample_dphi);
+  p.set("overlap_guard", settings.overlap_guard);
+  p.set("skin", skin);
+  p.set("backbone_rule",
+        std::string(request.network.rule == BackboneRule::Paper ? "paper" : "pruned"));
+  p.set("contact_energy_floor", request.network.contact_energy_floor);
+  p.set("rigidity_criterion", std::string("pressure"));
+  p.set("pressure_threshold", loc.pressure_threshold);
+  p.set("ns_threshold", loc.ns_threshold);
+  p.set("j2_min_gap", loc.min_gap);
+  p.set("persistence", static_cast<std::int64_t>(loc.persistence));
+  for (const StageRecord& s : stages) {
+    const std::string k = std::string("stage_") + s.name + "_";
+    p.set(k + "phi_start", s.phi_start);
+    p.set(k + "phi_end", s.phi_end);
+    p.set(k + "duration", s.duration);
+    p.set(k + "steps", static_cast<std::int64_t>(s.steps));
+    p.set(k + "dt", s.dt);
+    p.set(k + "background_damping", s.drag);
+  }
+  p.set("steps", static_cast<std::int64_t>(sys.steps()));
+  p.set("neighbour_rebuilds", static_cast<std::int64_t>(sys.neighbours().builds()));
+  p.set("relaxed", relaxed);
+
+  out.traces.push_back(std::move(compression.trace));
+  out.traces.push_back(std::move(decompression.trace));
+  out.steps = sys.steps();
+  out.force_evaluations = sys.steps() + 1;
+  out.converged = relaxed;
+  if (!relaxed)
+    out.warnings.push_back(fmt::format(
+        "stage II did not bring the kinetic energy per disk below {:.3g} within {:.3g} t_c",
+        settings.relax_kinetic_threshold, settings.relax_max_time));
+  if (out.transitions.count == 0)
+    out.warnings.push_back("the packing never jammed on the decompression branch");
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return out;
+}
+
+} // namespace bijam

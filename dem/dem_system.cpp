@@ -1,0 +1,96 @@
+#include "dem/dem_system.hpp"
+
+#include "packing/error.hpp"
+
+#include <fmt/format.h>
+
+namespace bijam {
+
+DemSystem::DemSystem(Packing packing, std::vector<double> velocities, const ContactLaw& law,
+                     double psi, double skin)
+    : packing_(std::move(packing)), vel_(std::move(velocities)), law_(law), list_(skin) {
+  const std::size_t n = packing_.size();
+  if (vel_.size() != 2 * n || packing_.pos.size() != 2 * n || packing_.species.size() != n)
+    throw InputError(fmt::format("DEM state of {} disks has {} velocity and {} position entries", n,
+                                 vel_.size(), packing_.pos.size()));
+  // The dashpot and guard tables are per species pair, which needs one radius per species.
+  std::array<double, 2> radius{0.0, 0.0};
+  std::array<bool, 2> seen{false, false};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto s = static_cast<std::size_t>(packing_.species[i]);
+    if (!seen[s]) {
+      radius[s] = packing_.radius[i];
+      seen[s] = true;
+    } else if (std::abs(packing_.radius[i] - radius[s]) > 1e-12 * radius[s]) {
+      throw InputError("the DEM backend needs one radius per species");
+    }
+  }
+  for (std::size_t s = 0; s < 2; ++s)
+    if (!seen[s])
+      radius[s] = radius[1 - s];
+  for (unsigned a = 0; a < 2; ++a)
+    for (unsigned b = a; b < 2; ++b) {
+      const double ma = 4.0 * radius[a] * radius[a];
+      const double mb = 4.0 * radius[b] * radius[b];
+      const unsigned pt = a + b;
+      m_eff_[pt] = ma * mb / (ma + mb);
+      gamma_pre_[pt] = psi * std::sqrt(m_eff_[pt]);
+      inv_dmin_[pt] = 1.0 / (2.0 * std::min(radius[a], radius[b]));
+    }
+  mass_.resize(2 * n);
+  inv_mass_.resize(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = 4.0 * packing_.radius[i] * packing_.radius[i];
+    mass_[2 * i] = mass_[2 * i + 1] = m;
+    inv_mass_[2 * i] = inv_mass_[2 * i + 1] = 1.0 / m;
+  }
+  disk_area_ = packing_.disk_area();
+  force_.assign(2 * n, 0.0);
+  predicted_.assign(2 * n, 0.0);
+  list_.build(packing_);
+  refresh();
+}
+
+std::array<double, 2> DemSystem::momentum() const {
+  std::array<double, 2> p{0.0, 0.0};
+  for (std::size_t q = 0; q < vel_.size(); ++q)
+    p[q % 2] += mass_[q] * vel_[q];
+  return p;
+}
+
+void DemSystem::reset(const std::vector<double>& pos, double box, const std::vector<double>& vel,
+                      double strain_rate) {
+  packing_.pos = pos;
+  packing_.box = box;
+  vel_ = vel;
+  list_.update(packing_);
+  refresh(strain_rate);
+}
+
+void DemSystem::refresh(double strain_rate) {
+  std::visit([&](const auto& l) { compute_forces(l, vel_.data(), strain_rate); }, law_);
+  double ke = 0.0;
+  for (std::size_t q = 0; q < vel_.size(); ++q)
+    ke += mass_[q] * vel_[q] * vel_[q];
+  kinetic_ = 0.5 * ke;
+  if (!std::isfinite(kinetic_) || !std::isfinite(totals_.potential))
+    check(phi());
+}
+
+void DemSystem::check(double phi) const {
+  if (!std::isfinite(kinetic_) || !std::isfinite(totals_.potential))
+    throw DemInstability(stage_, phi,
+                         fmt::format("dem: the integration went unstable (non-finite state) in "
+                                     "stage {} at phi = {:.5f} after {} steps; use more steps per "
+                                     "collision or a lower rate",
+                                     stage_, phi, steps_));
+  if (guard_ > 0.0 && totals_.worst_overlap > guard_)
+    throw DemInstability(
+        stage_, phi,
+        fmt::format("dem: the integration went unstable in stage {} at phi = {:.5f} after {} "
+                    "steps: an overlap reached {:.3f} of the smaller diameter of its pair (guard "
+                    "{:.3f}); use more steps per collision or a lower rate",
+                    stage_, phi, steps_, totals_.worst_overlap, guard_));
+}
+
+} // namespace bijam

@@ -1,0 +1,221 @@
+#pragma once
+
+#include "dem/instability.hpp"
+#include "packing/contact_law.hpp"
+#include "packing/neighbour_list.hpp"
+#include "packing/packing.hpp"
+#include "packing/pair_forces.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+namespace bijam {
+
+// A box that does not move (stage II, tests).
+struct FixedBox {
+  double l;
+  double box(double) const { return l; }
+  double strain_rate(double) const { return 0.0; }
+};
+
+// Totals of the last force evaluation, gathered in the same pass.
+struct DemForceTotals {
+  double potential = 0.0;     // elastic energy
+  double virial = 0.0;        // sum F_el |r_ij|
+  double worst_overlap = 0.0; // largest alpha / (smaller diameter of the pair)
+  std::size_t contacts = 0;
+};
+
+// Disks with masses m = 4 r^2 (m_L = 1 for r_L = 1/2, mass proportional to area),
+// spring-dashpot normal contacts, optional background drag, in a periodic box
+// whose side follows a prescribed L(t).
+//
+// Integration: Strang-split velocity Verlet,
+//   drag(dt/2) kick(dt/2) drift(dt) [remap] kick(dt/2) drag(dt/2),
+// with the drag applied exactly as v *= exp(-gamma_b dt/2), so any background
+// damping is stable. The dashpot force at t + dt needs v(t + dt), which the
+// second kick is about to produce; it is evaluated with the prediction
+// v* = v(t + dt/2) + (dt/2) F(t)/m (then the drag half-step), which differs from
+// v(t + dt) by O(dt^2). Using v(t + dt/2) instead, as plain velocity Verlet codes
+// do, lags the dashpot by dt/2 and makes the dissipated energy, hence the
+// restitution, wrong at O(dt); with the prediction the scheme stays second order
+// and reduces to exact (symplectic) velocity Verlet when nothing dissipates.
+//
+// Box motion: velocities are peculiar (relative to the affine flow of the box).
+// After each drift every position is rescaled by L(t + dt) / L(t), and velocities
+// are left alone: a disk at rest in the box's frame has zero peculiar velocity.
+// The O(eps_dot v) streaming term of the p-SLLOD equations is left out, since at
+// the protocol's rates (eps_dot t_c <= 1e-3) it is orders below the contact
+// damping. The dashpot sees the true rate of change of the overlap, peculiar part
+// plus the affine part eps_dot |r_ij|, because the overlap of two disks at rest in
+// the box does change as the box moves; the background drag acts on peculiar
+// velocities only, so it damps motion relative to the deforming box, not the box.
+class DemSystem {
+public:
+  // psi: dashpot coefficient, gamma_n = psi sqrt(m* k_n), k_n = F_el / alpha.
+  // Throws InputError if a species holds disks of different radii.
+  DemSystem(Packing packing, std::vector<double> velocities, const ContactLaw& law, double psi,
+            double skin);
+
+  void set_dt(double dt) { dt_ = dt; }
+  void set_drag(double gamma_b) { drag_ = gamma_b; }
+  // Overlap guard as a fraction of the smaller diameter of the pair; 0 switches it off.
+  void set_overlap_guard(double fraction) { guard_ = fraction; }
+  // Named in the messages of DemInstability.
+  void set_stage(std::string stage) { stage_ = std::move(stage); }
+  void set_time(double t) { t_ = t; }
+
+  const Packing& packing() const { return packing_; }
+  const std::vector<double>& velocities() const { return vel_; }
+  const std::vector<double>& forces() const { return force_; }
+  const NeighbourList& neighbours() const { return list_; }
+  const ContactLaw& law() const { return law_; }
+  double dt() const { return dt_; }
+  double drag() const { return drag_; }
+  double time() const { return t_; }
+  std::size_t steps() const { return steps_; }
+  double kinetic_energy() const { return kinetic_; }
+  double phi() const { return disk_area_ / (packing_.box * packing_.box); }
+  const DemForceTotals& totals() const { return totals_; }
+  std::array<double, 2> momentum() const;
+  double pair_mass(unsigned pair_type) const { return m_eff_[pair_type]; }
+
+  // Replaces positions, box or velocities and re-evaluates the forces at them.
+  void reset(const std::vector<double>& pos, double box, const std::vector<double>& vel,
+             double strain_rate = 0.0);
+  // Forces at the present positions and velocities, with the given dL/dt / L.
+  void refresh(double strain_rate = 0.0);
+
+  // Advances at most max_steps steps, the box side following box.box(t) and the
+  // affine rate box.strain_rate(t); after each step calls after(), which returns
+  // true to stop. Step k ends at time t_start + k dt exactly (no accumulated
+  // round-off), so a ramp of n steps of duration/n ends at its end point.
+  // Throws DemInstability on NaN or an overlap beyond the guard.
+  template <class Box, class After>
+  std::size_t advance(std::size_t max_steps, const Box& box, After&& after) {
+    return std::visit([&](const auto& l) { return advance_with(l, max_steps, box, after); }, law_);
+  }
+
+private:
+  template <class Law, class Box, class After>
+  std::size_t advance_with(const Law& law, std::size_t max_steps, const Box& box, After& after);
+  template <class Law> void compute_forces(const Law& law, const double* v, double strain_rate);
+  void check(double phi) const;
+
+  Packing packing_;
+  std::vector<double> vel_, force_, predicted_;
+  std::vector<double> inv_mass_; // per coordinate (2N), so the kick loops stay flat
+  std::vector<double> mass_;     // per coordinate
+  ContactLaw law_;
+  NeighbourList list_;
+  std::array<double, 3> m_eff_{};     // by pair type: 0 LL, 1 LS, 2 SS
+  std::array<double, 3> gamma_pre_{}; // psi sqrt(m*)
+  std::array<double, 3> inv_dmin_{};  // 1 / smaller diameter
+  double dt_ = 0.0;
+  double drag_ = 0.0;
+  double guard_ = 0.0;
+  double disk_area_ = 0.0;
+  double t_ = 0.0;
+  double kinetic_ = 0.0;
+  std::size_t steps_ = 0;
+  DemForceTotals totals_;
+  std::string stage_ = "-";
+};
+
+template <class Law>
+void DemSystem::compute_forces(const Law& law, const double* v, double strain_rate) {
+  std::fill(force_.begin(), force_.end(), 0.0);
+  double* f = force_.data();
+  const Species* sp = packing_.species.data();
+  DemForceTotals t;
+  // The elastic part is Law::pair through the shared contact loop, the same code
+  // path as elastic_forces and hence as the energy the minimisers descend.
+  for_each_contact(packing_, list_, [&](const Contact& c) {
+    const PairTerms el = law.pair(c.alpha, c.reff);
+    const unsigned pt = static_cast<unsigned>(sp[c.i]) + static_cast<unsigned>(sp[c.j]);
+    // d|r_ij|/dt = -alpha_dot: peculiar relative velocity along n plus the affine part.
+    const double separating = (v[2 * c.i] - v[2 * c.j]) * c.nx +
+                              (v[2 * c.i + 1] - v[2 * c.j + 1]) * c.ny + strain_rate * c.distance;
+    double gamma = gamma_pre_[pt] * std::sqrt(el.force / c.alpha);
+    if constexpr (std::is_same_v<Law, Harmonic>) {
+      // The linear dashpot jumps from 0 to gamma alpha_dot at first touch (and back
+      // at separation), but the kicks sample it only at step times, each sample
+      // standing for the window [t - dt/2, t + dt/2]: the impulse of the first and
+      // last step of every contact is then off by up to gamma alpha_dot dt / 2, an
+      // O(dt) restitution error (2-3 % at e = 0.5 with 50 steps per collision).
+      // A contact that began (or will end) u = alpha / |alpha_dot| < dt ago (ahead)
+      // is on its first (last) sample, and spends u + dt/2 of the time it stands for
+      // in contact; weighting by that restores the impulse to O(dt^2). Hertz needs
+      // none of this: its dashpot vanishes as alpha^(1/4) at touch.
+      const double reach = std::abs(separating) * dt_;
+      if (c.alpha < reach)
+        gamma *= c.alpha / reach + 0.5;
+    }
+    const double fn = el.force - gamma * separating;
+    const double fx = fn * c.nx;
+    const double fy = fn * c.ny;
+    f[2 * c.i] += fx;
+    f[2 * c.i + 1] += fy;
+    f[2 * c.j] -= fx;
+    f[2 * c.j + 1] -= fy;
+    t.potential += el.energy;
+    t.virial += el.force * c.distance;
+    const double rel = c.alpha * inv_dmin_[pt];
+    t.worst_overlap = rel > t.worst_overlap ? rel : t.worst_overlap;
+    ++t.contacts;
+  });
+  totals_ = t;
+}
+
+template <class Law, class Box, class After>
+std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const Box& box,
+                                    After& after) {
+  const std::size_t n2 = vel_.size();
+  const double dt = dt_;
+  const double h = 0.5 * dt;
+  const double c = std::exp(-drag_ * h);
+  const double t_start = t_;
+  double* x = packing_.pos.data();
+  double* v = vel_.data();
+  double* f = force_.data();
+  double* vp = predicted_.data();
+  const double* im = inv_mass_.data();
+  const double* m = mass_.data();
+  std::size_t k = 0;
+  while (k < max_steps) {
+    ++k;
+    const double t_new = t_start + static_cast<double>(k) * dt;
+    const double l_new = box.box(t_new);
+    const double s = l_new / packing_.box;
+    for (std::size_t q = 0; q < n2; ++q) {
+      v[q] = c * v[q] + h * f[q] * im[q];
+      x[q] = (x[q] + dt * v[q]) * s;
+    }
+    packing_.box = l_new;
+    list_.update(packing_);
+    for (std::size_t q = 0; q < n2; ++q)
+      vp[q] = c * (v[q] + h * f[q] * im[q]);
+    compute_forces(law, vp, box.strain_rate(t_new));
+    double ke = 0.0;
+    for (std::size_t q = 0; q < n2; ++q) {
+      v[q] = c * (v[q] + h * f[q] * im[q]);
+      ke += m[q] * v[q] * v[q];
+    }
+    kinetic_ = 0.5 * ke;
+    t_ = t_new;
+    ++steps_;
+    if (!std::isfinite(kinetic_) || (guard_ > 0.0 && totals_.worst_overlap > guard_))
+      check(phi());
+    if (after())
+      break;
+  }
+  return k;
+}
+
+} // namespace bijam

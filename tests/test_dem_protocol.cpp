@@ -1,0 +1,209 @@
+#include "dem/dem_backend.hpp"
+#include "packing/composition.hpp"
+#include "packing/error.hpp"
+#include "packing/initial_configuration.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+using namespace bijam;
+
+namespace {
+
+RunRequest small_request(const std::string& contact, std::size_t n, std::uint64_t seed) {
+  RunRequest r;
+  r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
+  r.seed = seed;
+  r.contact = contact;
+  return r;
+}
+
+double number(const RunResult& r, const std::string& key) {
+  const ParameterValue* v = r.parameters.find(key);
+  REQUIRE(v);
+  if (const auto* d = std::get_if<double>(v))
+    return *d;
+  return static_cast<double>(std::get<std::int64_t>(*v));
+}
+
+// A fast run: the protocol's structure, not converged physics.
+DemSettings fast() {
+  DemSettings s;
+  s.rate = 2e-3;
+  s.compaction_rate = 1e-2;
+  s.sample_dphi = 5e-4;
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("the stages start and end at the requested phi, the traces span them",
+          "[dem][protocol]") {
+  RunRequest r = small_request("hertz", 96, 2);
+  r.phi0 = 0.72;
+  r.phi_max = 0.93;
+  const DemSettings s = fast();
+  const RunResult out = run_dem(r, s);
+  CHECK(out.backend == "dem");
+  CHECK(out.contact == "hertz");
+  CHECK(out.minimiser.empty());
+  CHECK(number(out, "stage_I_phi_start") == Approx(r.phi_init).epsilon(1e-13));
+  CHECK(number(out, "stage_I_phi_end") == Approx(r.phi0).epsilon(1e-13));
+  CHECK(number(out, "stage_II_phi_start") == Approx(r.phi0).epsilon(1e-13));
+  CHECK(number(out, "stage_II_phi_end") == Approx(r.phi0).epsilon(1e-13));
+  CHECK(number(out, "stage_III_phi_end") == Approx(r.phi_max).epsilon(1e-13));
+  CHECK(number(out, "stage_IV_phi_start") == Approx(r.phi_max).epsilon(1e-13));
+  CHECK(number(out, "stage_IV_phi_end") == Approx(r.phi0).epsilon(1e-13));
+  // The decompression is decompression_ratio times slower over the same strain.
+  CHECK(number(out, "stage_IV_duration") ==
+        Approx(s.decompression_ratio * number(out, "stage_III_duration")).epsilon(1e-6));
+  CHECK(number(out, "steps") == number(out, "stage_I_steps") + number(out, "stage_II_steps") +
+                                    number(out, "stage_III_steps") + number(out, "stage_IV_steps"));
+  CHECK(out.steps == static_cast<std::size_t>(number(out, "steps")));
+  CHECK(out.converged);
+
+  const Trace* comp = out.trace("compression");
+  const Trace* dec = out.trace("decompression");
+  REQUIRE(comp);
+  REQUIRE(dec);
+  CHECK(comp->states.front().phi == Approx(r.phi0).epsilon(1e-13));
+  CHECK(comp->states.back().phi == Approx(r.phi_max).epsilon(1e-13));
+  CHECK(dec->states.front().phi == Approx(r.phi_max).epsilon(1e-13));
+  CHECK(dec->states.back().phi == Approx(r.phi0).epsilon(1e-13));
+  // Sampled every sample_dphi (within a few steps' worth of phi at this fast rate),
+  // monotonically.
+  for (const Trace* t : {comp, dec}) {
+    const double sign = t == comp ? 1.0 : -1.0;
+    for (std::size_t k = 1; k < t->states.size(); ++k) {
+      const double d = sign * (t->states[k].phi - t->states[k - 1].phi);
+      CHECK(d > 0.0);
+      CHECK(d < s.sample_dphi * 1.2);
+    }
+    const double expected = (r.phi_max - r.phi0) / s.sample_dphi;
+    CHECK(static_cast<double>(t->states.size()) == Approx(expected + 1.0).margin(1.0));
+  }
+  // Dense states carry pressure, sparse ones none; kinetic energy is recorded.
+  CHECK(dec->states.front().pressure > 1e-3);
+  CHECK(dec->states.front().kinetic_per_particle > 0.0);
+  CHECK(dec->states.back().pressure < dec->states.front().pressure * 1e-3);
+}
+
+TEST_CASE("the result carries every setting and the states at the transitions", "[dem][protocol]") {
+  const RunRequest r = small_request("harmonic", 128, 5);
+  DemSettings s = fast();
+  s.restitution = 0.7;
+  s.steps_per_collision = 40;
+  const RunResult out = run_dem(r, s);
+  for (const char* key : {"rate",
+                          "decompression_ratio",
+                          "restitution",
+                          "damping",
+                          "background_damping",
+                          "steps_per_collision",
+                          "v0",
+                          "relax_kinetic_threshold",
+                          "sample_dphi",
+                          "compaction_rate",
+                          "relax_damping",
+                          "relax_max_time",
+                          "reference_strain",
+                          "overlap_guard",
+                          "pressure_threshold",
+                          "persistence",
+                          "dt",
+                          "t_c",
+                          "t_c_min",
+                          "reference_overlap",
+                          "damping_psi",
+                          "stage_III_duration",
+                          "stage_IV_steps",
+                          "skin",
+                          "seed",
+                          "delta",
+                          "xs"}) {
+    INFO(key);
+    CHECK(out.parameters.find(key));
+  }
+  CHECK(number(out, "restitution") == 0.7);
+  CHECK(number(out, "steps_per_collision") == 40);
+  // Harmonic: t_c = pi sqrt(m*/k) for two large disks, dt = t_c(SS) / n = delta t_c / n.
+  CHECK(number(out, "t_c") == Approx(M_PI * std::sqrt(0.5)).epsilon(1e-12));
+  CHECK(number(out, "dt") == Approx((1.0 / 1.4) / 40.0).epsilon(1e-12));
+
+  REQUIRE(out.transitions.count >= 1);
+  REQUIRE(out.state_j1);
+  const Trace* dec = out.trace("decompression");
+  const StateObservables& at = dec->states[out.transitions.index_j1];
+  // The stored state is the sampled one, re-measured from its positions.
+  CHECK(out.state_j1->observables.phi == Approx(at.phi).epsilon(1e-12));
+  CHECK(out.state_j1->observables.pressure == Approx(at.pressure).epsilon(1e-9));
+  CHECK(out.state_j1->observables.n_large == at.n_large);
+  CHECK(out.state_j1->packing.size() == 128);
+  CHECK(out.state_j1->z.size() == 128);
+  CHECK(at.pressure > number(out, "pressure_threshold"));
+}
+
+TEST_CASE("same request, same result; same seed, same initial disks as FIRE", "[dem][protocol]") {
+  const RunRequest r = small_request("hertz", 64, 9);
+  DemSettings s = fast();
+  s.damping = DampingRegime::Overdamped;
+  const RunResult a = run_dem(r, s);
+  const RunResult b = run_dem(r, s);
+  REQUIRE(a.traces[1].states.size() == b.traces[1].states.size());
+  for (std::size_t k = 0; k < a.traces[1].states.size(); ++k)
+    CHECK(a.traces[1].states[k].pressure == b.traces[1].states[k].pressure);
+  CHECK(a.transitions.phi_j1 == b.transitions.phi_j1);
+  // Giving the random packing explicitly is the same run.
+  RunRequest given = r;
+  given.initial = random_packing(r.composition, r.phi_init, r.seed);
+  const RunResult c = run_dem(given, s);
+  CHECK(c.transitions.phi_j1 == a.transitions.phi_j1);
+  CHECK(number(a, "background_damping") == 1.0);
+}
+
+TEST_CASE("bad DEM settings are input errors", "[dem][input]") {
+  const RunRequest r = small_request("hertz", 64, 1);
+  auto rejects = [&](auto change) {
+    DemSettings s;
+    RunRequest q = r;
+    change(s, q);
+    CHECK_THROWS_AS(check_dem_settings(q, s), InputError);
+    CHECK_THROWS_AS(run_dem(q, s), InputError);
+  };
+  rejects([](DemSettings& s, RunRequest&) { s.rate = 0.0; });
+  rejects([](DemSettings& s, RunRequest&) { s.rate = -1e-4; });
+  rejects([](DemSettings& s, RunRequest&) { s.rate = std::nan(""); });
+  rejects([](DemSettings& s, RunRequest&) { s.restitution = 0.0; });
+  rejects([](DemSettings& s, RunRequest&) { s.restitution = 1.01; });
+  rejects([](DemSettings& s, RunRequest&) { s.steps_per_collision = 0; });
+  rejects([](DemSettings& s, RunRequest&) { s.steps_per_collision = 3; });
+  rejects([](DemSettings& s, RunRequest&) { s.steps_per_collision = 10000000; });
+  rejects([](DemSettings& s, RunRequest&) { s.decompression_ratio = 0.0; });
+  rejects([](DemSettings& s, RunRequest&) { s.background_damping = -1.0; });
+  rejects([](DemSettings& s, RunRequest&) { s.sample_dphi = 0.0; });
+  rejects([](DemSettings&, RunRequest& q) { q.phi_max = q.phi0; });
+  rejects([](DemSettings&, RunRequest& q) { q.contact = "hooke"; });
+  DemSettings ok;
+  CHECK_NOTHROW(check_dem_settings(r, ok));
+  ok.restitution = 1.0;
+  CHECK_NOTHROW(check_dem_settings(r, ok));
+}
+
+TEST_CASE("an overlap beyond the guard stops the run with its stage and phi", "[dem][guard]") {
+  const RunRequest r = small_request("harmonic", 64, 3);
+  DemSettings s = fast();
+  // Compression to phi_max = 0.95 drives overlaps to several % of a diameter; a
+  // gentle stage I keeps the relaxing gas (stage II) well below that.
+  s.compaction_rate = 1e-3;
+  s.overlap_guard = 0.04;
+  try {
+    run_dem(r, s);
+    FAIL("the guard did not trip");
+  } catch (const DemInstability& e) {
+    CHECK(e.stage() == "III");
+    CHECK(e.phi() > 0.8);
+    CHECK(e.phi() < 0.95);
+    CHECK(std::string(e.what()).find("stage III") != std::string::npos);
+  }
+}
