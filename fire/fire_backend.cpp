@@ -72,7 +72,8 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   p.set("j1_resolution", s.j1_resolution);
   p.set("j2_resolution", s.j2_resolution);
   p.set("force_tolerance", s.minimisation.force_tolerance);
-  p.set("energy_floor_per_particle", s.minimisation.energy_floor_per_particle);
+  p.set("energy_floor_per_particle",
+        std::max(s.minimisation.energy_floor_per_particle, 1e-4 * r.locator.energy_threshold));
   p.set("max_iterations", static_cast<std::int64_t>(s.minimisation.max_iterations));
   p.set("skin", skin);
   p.set("backbone_rule", std::string(r.network.rule == BackboneRule::Paper ? "paper" : "pruned"));
@@ -128,8 +129,14 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
       request.progress(line);
   };
 
-  QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), settings.minimisation,
-                           request.network);
+  // A state whose energy has fallen four decades below the rigidity threshold is
+  // unjammed whatever the rest of the descent does, so minimisation stops there:
+  // that saves most of the cost of near-jammed, unjammed states.
+  MinimiserSettings minimisation = settings.minimisation;
+  minimisation.energy_floor_per_particle =
+      std::max(minimisation.energy_floor_per_particle, 1e-4 * locator.energy_threshold);
+  QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), minimisation,
+                           request.network, locator.energy_threshold);
   driver.on_unconverged = [&](double phi, const MinimiserReport& report) {
     say(fmt::format("fire: minimisation at phi = {:.6f} did not converge: {} (E/N = {:.3e}, "
                     "max |F| = {:.3e})",

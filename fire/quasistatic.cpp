@@ -10,9 +10,10 @@ void RecordedBranch::add(const StateObservables& s, const Packing& p) {
 
 QuasiStaticDriver::QuasiStaticDriver(Packing& packing, const ContactLaw& law, double skin,
                                      std::unique_ptr<Minimiser> minimiser,
-                                     MinimiserSettings settings, NetworkOptions network)
+                                     MinimiserSettings settings, NetworkOptions network,
+                                     double unjammed_energy)
     : packing_(&packing), landscape_(packing, law, skin), minimiser_(std::move(minimiser)),
-      settings_(settings), network_(network) {}
+      settings_(settings), network_(network), unjammed_energy_(unjammed_energy) {}
 
 StateObservables QuasiStaticDriver::relax_at(double phi) {
   packing_->set_phi(phi);
@@ -24,7 +25,24 @@ StateObservables QuasiStaticDriver::relax_at(double phi) {
       on_unconverged(phi, report);
   }
   landscape_.neighbours().update(*packing_);
-  StateObservables s = observe_state(*packing_, landscape_.neighbours(), landscape_.law(), network_);
+  const double n = static_cast<double>(packing_->size());
+  StateObservables s;
+  if (report.converged && report.energy / n <= unjammed_energy_) {
+    // The minimiser stopped on an energy far below the rigidity threshold: the
+    // state it was descending to has no overlaps at all, so the network is that
+    // of the limit (empty), not the numerical residue of the last iterations.
+    ContactNetwork empty;
+    empty.z.assign(packing_->size(), 0);
+    empty.cls.assign(packing_->size(), ParticleClass::Rattler);
+    empty.in_backbone.assign(packing_->size(), false);
+    s = observe_network(*packing_, empty, landscape_.law(), 0.0);
+    std::vector<double> force;
+    const ForceSummary all = elastic_forces(*packing_, landscape_.neighbours(), landscape_.law(), force);
+    s.energy_per_particle = all.energy / n;
+    s.pressure = virial_pressure(all, packing_->box);
+  } else {
+    s = observe_state(*packing_, landscape_.neighbours(), landscape_.law(), network_);
+  }
   s.converged = report.converged;
   return s;
 }

@@ -30,7 +30,7 @@ class QuasiStaticDriver {
 public:
   QuasiStaticDriver(Packing& packing, const ContactLaw& law, double skin,
                     std::unique_ptr<Minimiser> minimiser, MinimiserSettings settings,
-                    NetworkOptions network);
+                    NetworkOptions network, double unjammed_energy);
 
   // Rescales the box affinely to phi, minimises and measures the state.
   StateObservables relax_at(double phi);
@@ -65,6 +65,9 @@ private:
   std::unique_ptr<Minimiser> minimiser_;
   MinimiserSettings settings_;
   NetworkOptions network_;
+  // A converged state at or below this energy per disk is unjammed; it is reported
+  // with the empty network of the overlap-free state the minimiser converges to.
+  double unjammed_energy_;
   std::size_t minimisations_ = 0;
   std::size_t unconverged_ = 0;
 };
