@@ -1,4 +1,5 @@
 #include "app/run_command.hpp"
+#include "dem/instability.hpp"
 #include "packing/error.hpp"
 #include "packing/version.hpp"
 
@@ -6,6 +7,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <fmt/format.h>
 #include <string>
 
 namespace {
@@ -63,6 +65,10 @@ int main(int argc, char** argv) {
     return fail(2, "no command given; commands are: " + commands);
   } catch (const bijam::InputError& e) {
     return fail(2, e.what());
+  } catch (const bijam::DemInstability& e) {
+    return fail(1, fmt::format("the DEM integration went unstable in {} at phi = {:.6f}: {}; "
+                               "a larger --dt-factor or a lower --rate may help",
+                               e.stage(), e.phi(), e.what()));
   } catch (const std::exception& e) {
     return fail(1, std::string("error: ") + e.what());
   }

@@ -78,7 +78,6 @@ RunOptions::RunOptions(CLI::App& cmd) {
   FireSettings& fire = defaults_.fire;
   DemSettings& dem = defaults_.dem;
   max_iterations_ = static_cast<std::int64_t>(fire.minimisation.max_iterations);
-  persistence_ = static_cast<std::int64_t>(rq.locator.persistence);
   ns_fraction_ = rq.locator.ns_of_all ? "all" : "species";
   steps_per_collision_ = dem.steps_per_collision;
 
@@ -147,18 +146,16 @@ RunOptions::RunOptions(CLI::App& cmd) {
                  "rigid when the minimised energy per disk exceeds this (fire; > 0)")
       ->capture_default_str()
       ->group(analysis);
-  cmd.add_option("--pressure-threshold", rq.locator.pressure_threshold,
-                 "rigid when the pressure exceeds this (dem; > 0)")
-      ->capture_default_str()
-      ->group(analysis);
   cmd.add_option("--min-gap", rq.locator.min_gap,
                  "phi_J2 must lie this far above phi_J1 to count as a second transition (>= 0)")
       ->capture_default_str()
       ->group(analysis);
-  cmd.add_option("--persistence", persistence_,
-                 "consecutive unjammed states that end the rigid stretch (>= 1)")
-      ->capture_default_str()
-      ->group(analysis);
+  persistence_opt_ =
+      cmd.add_option("--persistence", persistence_,
+                     fmt::format("consecutive unjammed states that end the rigid stretch (>= 1; "
+                                 "default {} for fire, {} for dem)",
+                                 rq.locator.persistence, dem.persistence))
+          ->group(analysis);
 
   std::string minimiser_help = "energy minimiser: " + joined(minimiser_names());
   fire_only_ = {
@@ -192,11 +189,16 @@ RunOptions::RunOptions(CLI::App& cmd) {
   };
 
   dem_only_ = {
-      cmd.add_option("--rate", dem.rate, "peak compression rate eps_dot t_c (> 0)")
+      cmd.add_option("--rate", dem.rate,
+                     "peak compression rate eps_dot t_c of stages III and IV, in (0, 0.1]")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--compaction-rate", dem.compaction_rate,
+                     "peak rate of stage I (phi-init to phi0), in (0, 0.1]")
           ->capture_default_str()
           ->group(dem_group),
       cmd.add_option("--decompression-ratio", dem.decompression_ratio,
-                     "decompression this many times slower than compression (> 0)")
+                     "decompression this many times slower than compression, in [1e-3, 1e3]")
           ->capture_default_str()
           ->group(dem_group),
       cmd.add_option("--restitution", dem.restitution, "coefficient of restitution e, in (0, 1]")
@@ -206,22 +208,46 @@ RunOptions::RunOptions(CLI::App& cmd) {
           ->capture_default_str()
           ->group(dem_group),
       cmd.add_option("--background-damping", dem.background_damping,
-                     "background damping in 1/t_c (>= 0; 0: the regime's default)")
+                     "background damping in 1/t_c, in [0, 1e3] (0: the regime's default)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--relax-damping", dem.relax_damping,
+                     "background damping of the paper regime while relaxing (stage II), 1/t_c")
           ->capture_default_str()
           ->group(dem_group),
       cmd.add_option("--dt-factor", steps_per_collision_,
-                     "time steps per binary collision time, dt = t_c / n (>= 1)")
+                     "time steps per binary collision time, dt = t_c / n, in [10, 100000]")
           ->capture_default_str()
           ->group(dem_group),
-      cmd.add_option("--v0", dem.v0, "initial velocities uniform in [-v0, v0], in d_L / t_c (>= 0)")
+      cmd.add_option("--reference-strain", dem.reference_strain,
+                     "overlap / contact distance at which t_c is taken (Hertz), in (0, 0.5]")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--v0", dem.v0, "initial velocities uniform in [-v0, v0], in d_L / t_c")
           ->capture_default_str()
           ->group(dem_group),
       cmd.add_option("--relax-ke", dem.relax_kinetic_threshold,
                      "stage II ends below this kinetic energy per disk (> 0)")
           ->capture_default_str()
           ->group(dem_group),
+      cmd.add_option("--relax-max-time", dem.relax_max_time,
+                     "stage II gives up (not converged) after this time, in t_c")
+          ->capture_default_str()
+          ->group(dem_group),
       cmd.add_option("--sample-dphi", dem.sample_dphi,
                      "trace spacing in phi along stages III and IV (> 0)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--overlap-guard", dem.overlap_guard,
+                     "stop as unstable once an overlap exceeds this fraction of the smaller "
+                     "diameter, in [0, 2] (0: off)")
+          ->capture_default_str()
+          ->group(dem_group),
+      cmd.add_option("--pressure-threshold", dem.pressure_threshold,
+                     fmt::format("rigid when the pressure exceeds this (0: {:g} hertz, {:g} "
+                                 "harmonic)",
+                                 dem_default_pressure_threshold("hertz"),
+                                 dem_default_pressure_threshold("harmonic")))
           ->capture_default_str()
           ->group(dem_group),
   };
@@ -306,47 +332,40 @@ RunSpec RunOptions::spec() const {
     bad(fmt::format("--contact-floor = {} must be at least 0", rq.network.contact_energy_floor));
   if (!(rq.locator.energy_threshold > 0.0))
     bad(fmt::format("--energy-threshold = {} must be positive", rq.locator.energy_threshold));
-  if (!(rq.locator.pressure_threshold > 0.0))
-    bad(fmt::format("--pressure-threshold = {} must be positive", rq.locator.pressure_threshold));
   if (!(rq.locator.min_gap >= 0.0))
     bad(fmt::format("--min-gap = {} must be at least 0", rq.locator.min_gap));
-  if (persistence_ < 1)
+  if (persistence_opt_->count() > 0 && persistence_ < 1)
     bad(fmt::format("--persistence = {} must be at least 1", persistence_));
-  rq.locator.persistence = static_cast<std::size_t>(persistence_);
-  rq.locator.criterion = fire ? RigidityCriterion::Energy : RigidityCriterion::Pressure;
 
-  FireSettings& f = s.fire;
-  if (!(f.minimisation.force_tolerance > 0.0))
-    bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
-  if (max_iterations_ < 1)
-    bad(fmt::format("--max-iterations = {} must be at least 1", max_iterations_));
-  f.minimisation.max_iterations = static_cast<std::size_t>(max_iterations_);
-  if (!(f.phi_step > 0.0 && f.phi_step <= rq.phi_max - rq.phi0))
-    bad(fmt::format("--phi-step = {} must be positive and at most --phi-max - --phi0 = {}",
-                    f.phi_step, rq.phi_max - rq.phi0));
-  if (!(f.j1_resolution > 0.0))
-    bad(fmt::format("--j1-resolution = {} must be positive", f.j1_resolution));
-  if (!(f.j2_resolution > 0.0))
-    bad(fmt::format("--j2-resolution = {} must be positive", f.j2_resolution));
-
-  DemSettings& d = s.dem;
-  if (!(d.rate > 0.0))
-    bad(fmt::format("--rate = {} must be positive", d.rate));
-  if (!(d.decompression_ratio > 0.0))
-    bad(fmt::format("--decompression-ratio = {} must be positive", d.decompression_ratio));
-  if (!(d.restitution > 0.0 && d.restitution <= 1.0))
-    bad(fmt::format("--restitution = {} is outside (0, 1]", d.restitution));
-  if (!(d.background_damping >= 0.0))
-    bad(fmt::format("--background-damping = {} must be at least 0", d.background_damping));
-  if (steps_per_collision_ < 1 || steps_per_collision_ > 1'000'000'000)
-    bad(fmt::format("--dt-factor = {} must be between 1 and 1e9", steps_per_collision_));
-  d.steps_per_collision = static_cast<int>(steps_per_collision_);
-  if (!(d.v0 >= 0.0))
-    bad(fmt::format("--v0 = {} must be at least 0", d.v0));
-  if (!(d.relax_kinetic_threshold > 0.0))
-    bad(fmt::format("--relax-ke = {} must be positive", d.relax_kinetic_threshold));
-  if (!(d.sample_dphi > 0.0))
-    bad(fmt::format("--sample-dphi = {} must be positive", d.sample_dphi));
+  if (fire) {
+    rq.locator.criterion = RigidityCriterion::Energy;
+    if (persistence_opt_->count() > 0)
+      rq.locator.persistence = static_cast<std::size_t>(persistence_);
+    FireSettings& f = s.fire;
+    if (!(f.minimisation.force_tolerance > 0.0))
+      bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
+    if (max_iterations_ < 1)
+      bad(fmt::format("--max-iterations = {} must be at least 1", max_iterations_));
+    f.minimisation.max_iterations = static_cast<std::size_t>(max_iterations_);
+    if (!(f.phi_step > 0.0 && f.phi_step <= rq.phi_max - rq.phi0))
+      bad(fmt::format("--phi-step = {} must be positive and at most --phi-max - --phi0 = {}",
+                      f.phi_step, rq.phi_max - rq.phi0));
+    if (!(f.j1_resolution > 0.0))
+      bad(fmt::format("--j1-resolution = {} must be positive", f.j1_resolution));
+    if (!(f.j2_resolution > 0.0))
+      bad(fmt::format("--j2-resolution = {} must be positive", f.j2_resolution));
+  } else {
+    rq.locator.criterion = RigidityCriterion::Pressure;
+    DemSettings& d = s.dem;
+    if (persistence_opt_->count() > 0)
+      d.persistence = static_cast<int>(std::min<std::int64_t>(persistence_, 1'000'000));
+    if (steps_per_collision_ < 10 || steps_per_collision_ > 100'000)
+      bad(fmt::format("--dt-factor = {} must lie in [10, 100000] (dt = t_c / n)",
+                      steps_per_collision_));
+    d.steps_per_collision = static_cast<int>(steps_per_collision_);
+    // The ranges live with the backend, so the command line cannot drift from them.
+    check_dem_settings(rq, d);
+  }
   return s;
 }
 

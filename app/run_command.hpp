@@ -36,6 +36,7 @@ private:
   std::string ns_fraction_;
   std::int64_t max_iterations_ = 0;
   std::int64_t persistence_ = 0;
+  CLI::Option* persistence_opt_ = nullptr;
   std::int64_t steps_per_collision_ = 0;
   CLI::Option *delta_opt_ = nullptr, *xs_opt_ = nullptr, *fn_opt_ = nullptr;
   std::vector<CLI::Option*> fire_only_, dem_only_;
