@@ -1,4 +1,5 @@
 #include "app/run_command.hpp"
+#include "app/sweep_commands.hpp"
 #include "dem/instability.hpp"
 #include "packing/error.hpp"
 #include "packing/version.hpp"
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   app.footer("Run 'bijam <command> --help' for a command's options. Exit status: 0 done, 1 "
              "failure, 2 bad input, 3 done but not converged.");
   bijam::app::RunCommand run(app);
+  bijam::app::SweepCommand sweep(app);
+  bijam::app::MergeCommand merge(app);
+  bijam::app::TableCommand table(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';
@@ -62,6 +66,12 @@ int main(int argc, char** argv) {
   try {
     if (run.command()->parsed())
       return run.execute();
+    if (sweep.command()->parsed())
+      return sweep.execute();
+    if (merge.command()->parsed())
+      return merge.execute();
+    if (table.command()->parsed())
+      return table.execute();
     return fail(2, "no command given; commands are: " + commands);
   } catch (const bijam::InputError& e) {
     return fail(2, e.what());

@@ -1,0 +1,224 @@
+#include "app/sweep_commands.hpp"
+
+#include "app/run_command.hpp"
+#include "packing/error.hpp"
+#include "sweeps/grid.hpp"
+#include "sweeps/merge.hpp"
+#include "sweeps/sweep_file.hpp"
+#include "sweeps/sweep_runner.hpp"
+#include "sweeps/table_average.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace bijam::app {
+
+namespace {
+
+// A number for people: empty where absent, never "nan".
+std::string cell(double x, int digits = 6) {
+  return std::isfinite(x) ? fmt::format("{:.{}g}", x, digits) : std::string();
+}
+
+nlohmann::json json_number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+void print_aligned(const std::vector<std::string>& header,
+                   const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    width[c] = header[c].size();
+    for (const auto& r : rows)
+      width[c] = std::max(width[c], r[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& r) {
+    std::string s;
+    for (std::size_t c = 0; c < r.size(); ++c)
+      s += fmt::format("{:>{}}{}", r[c], width[c], c + 1 < r.size() ? "  " : "");
+    std::cout << s << '\n';
+  };
+  line(header);
+  for (const auto& r : rows)
+    line(r);
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos)
+    return s;
+  std::string q = "\"";
+  for (char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+void print_csv(const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows) {
+  auto line = [](const std::vector<std::string>& r) {
+    std::string s;
+    for (std::size_t c = 0; c < r.size(); ++c)
+      s += (c ? "," : "") + csv_field(r[c]);
+    std::cout << s << '\n';
+  };
+  line(header);
+  for (const auto& r : rows)
+    line(r);
+}
+
+} // namespace
+
+SweepCommand::SweepCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "sweep", "Run every packing of a grid file (TOML; see sweeps/*.toml), in parallel, "
+               "resumable, and shardable for a job array.");
+  command_->add_option("grid", grid_, "the grid file")->required();
+  command_->add_option("-o,--output", output_, "the sweep's HDF5 file")->required();
+  command_->add_option("--jobs", jobs_, "packings run at a time (default: the number of cores)");
+  command_->add_flag("--resume", resume_,
+                     "continue the sweep already in OUTPUT: run exactly the packings it lacks");
+  command_->add_option("--shard", shard_,
+                       "run only part K of N (K/N, 1 <= K <= N): task i belongs to part "
+                       "(i mod N) + 1, tasks numbered delta-major, then composition, then seed");
+  command_->add_flag("--no-traces", no_traces_,
+                     "store only the table, not each run's traces and transition states");
+  command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  command_->footer("Exit status: 0 all packings done (failed ones are recorded in the table); "
+                   "2 bad input, nothing written; 1 other failure.");
+}
+
+int SweepCommand::execute() const {
+  const Grid grid = load_grid(grid_);
+  SweepOptions opt;
+  opt.output = output_;
+  opt.jobs = jobs_ > 0 ? jobs_ : std::max(1u, std::thread::hardware_concurrency());
+  opt.resume = resume_;
+  if (!shard_.empty())
+    opt.shard = parse_shard(shard_);
+  opt.traces = !no_traces_;
+  if (!quiet_)
+    opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  const SweepReport r = run_sweep(grid, opt, run_spec_from_arguments);
+  std::cout << fmt::format("{}: {} packings ({} already done, {} run now, {} failed) in {:.1f} s\n",
+                           output_, r.tasks, r.already_done, r.ran, r.failed, r.wall_seconds);
+  return 0;
+}
+
+MergeCommand::MergeCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "merge", "Merge sweep files of one grid (the shards of a job array) into one file.");
+  command_->add_option("output", output_, "the merged file")->required();
+  command_->add_option("inputs", inputs_, "sweep files of the same grid")->required();
+}
+
+int MergeCommand::execute() const {
+  const MergeReport r = merge_sweeps(output_, inputs_);
+  std::cout << fmt::format("{}: {} packings from {} file(s)", output_, r.rows, inputs_.size());
+  if (!r.missing.empty()) {
+    std::string list;
+    for (std::size_t k = 0; k < r.missing.size() && k < 20; ++k)
+      list += (k ? "," : "") + std::to_string(r.missing[k]);
+    std::cout << fmt::format("; {} grid task(s) missing: {}{}", r.missing.size(), list,
+                             r.missing.size() > 20 ? ",..." : "");
+  }
+  std::cout << '\n';
+  return 0;
+}
+
+TableCommand::TableCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand("table", "Print the table of a sweep file.");
+  command_->add_option("file", input_, "a sweep file (bijam sweep / bijam merge)")->required();
+  auto* csv = command_->add_flag("--csv", csv_, "comma-separated values");
+  command_->add_flag("--json", json_, "one JSON array of row objects")->excludes(csv);
+  command_->add_flag("--average", average_,
+                     "mean and standard deviation over the realisations of each grid point");
+}
+
+int TableCommand::execute() const {
+  const SweepContents c = read_sweep_file(input_);
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  nlohmann::json array = nlohmann::json::array();
+  if (average_) {
+    header = {"backend", "contact", "N",      "delta",      "xs",     "fn",         "runs",
+              "failed",  "two",     "phi_J1", "phi_J1_std", "phi_J2", "phi_J2_std", "n_L1",
+              "n_S1",    "n_S2",    "dn_S",   "alpha1",     "alpha2"};
+    for (const PointAverage& p : average_over_realisations(c.rows)) {
+      rows.push_back(
+          {p.backend, p.contact, std::to_string(p.n), cell(p.delta), cell(p.xs), cell(p.fn),
+           std::to_string(p.runs), std::to_string(p.failed), std::to_string(p.two),
+           p.phi_j1.count ? cell(p.phi_j1.mean, 7) : "",
+           p.phi_j1.count ? cell(p.phi_j1.std, 3) : "",
+           p.phi_j2.count ? cell(p.phi_j2.mean, 7) : "",
+           p.phi_j2.count ? cell(p.phi_j2.std, 3) : "", p.n_l1.count ? cell(p.n_l1.mean, 4) : "",
+           p.n_s1.count ? cell(p.n_s1.mean, 4) : "", p.n_s2.count ? cell(p.n_s2.mean, 4) : "",
+           p.dn_s.count ? cell(p.dn_s.mean, 4) : "", p.alpha1.count ? cell(p.alpha1.mean, 3) : "",
+           p.alpha2.count ? cell(p.alpha2.mean, 3) : ""});
+      auto stat = [](const PointAverage::Stat& s) {
+        return s.count ? nlohmann::json{{"mean", s.mean}, {"std", s.std}, {"count", s.count}}
+                       : nlohmann::json(nullptr);
+      };
+      array.push_back({{"backend", p.backend},
+                       {"contact", p.contact},
+                       {"N", p.n},
+                       {"delta", p.delta},
+                       {"xs_requested", p.xs_requested},
+                       {"xs", json_number(p.xs)},
+                       {"fn", json_number(p.fn)},
+                       {"runs", p.runs},
+                       {"failed", p.failed},
+                       {"two_transitions", p.two},
+                       {"phi_J1", stat(p.phi_j1)},
+                       {"phi_J2", stat(p.phi_j2)},
+                       {"n_L1", stat(p.n_l1)},
+                       {"n_S1", stat(p.n_s1)},
+                       {"n_S2", stat(p.n_s2)},
+                       {"dn_S", stat(p.dn_s)},
+                       {"alpha1", stat(p.alpha1)},
+                       {"alpha2", stat(p.alpha2)}});
+    }
+  } else {
+    for (const Column& col : table_columns())
+      header.emplace_back(col.name);
+    for (const TableRow& r : c.rows) {
+      std::vector<std::string> line;
+      nlohmann::json obj;
+      for (const Column& col : table_columns()) {
+        const std::string name = col.name;
+        if (name == "task") {
+          line.push_back(std::to_string(r.task));
+          obj[name] = r.task;
+        } else if (name == "status" || name == "error") {
+          const std::string& v = name == "status" ? r.status : r.error;
+          line.push_back(v);
+          obj[name] = v;
+        } else if (col.kind == ColumnKind::Text) {
+          line.push_back(r.text(name));
+          obj[name] = r.find(name) && *r.find(name) ? nlohmann::json(r.text(name))
+                                                    : nlohmann::json(nullptr);
+        } else {
+          const double x = r.number(name);
+          line.push_back(col.kind == ColumnKind::Int && std::isfinite(x)
+                             ? std::to_string(std::llround(x))
+                             : cell(x, col.kind == ColumnKind::Double ? 10 : 6));
+          obj[name] = col.kind == ColumnKind::Int && std::isfinite(x)
+                          ? nlohmann::json(std::llround(x))
+                          : json_number(x);
+        }
+      }
+      rows.push_back(std::move(line));
+      array.push_back(std::move(obj));
+    }
+  }
+  if (json_)
+    std::cout << array.dump() << '\n';
+  else if (csv_)
+    print_csv(header, rows);
+  else
+    print_aligned(header, rows);
+  return 0;
+}
+
+} // namespace bijam::app

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace bijam::app {
+
+// `bijam sweep GRID -o OUT [--jobs J] [--resume] [--shard K/N] [--no-traces]`
+class SweepCommand {
+public:
+  explicit SweepCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  std::string grid_, output_, shard_;
+  std::size_t jobs_ = 0;
+  bool resume_ = false, no_traces_ = false, quiet_ = false;
+};
+
+// `bijam merge OUT IN...`
+class MergeCommand {
+public:
+  explicit MergeCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  std::string output_;
+  std::vector<std::string> inputs_;
+};
+
+// `bijam table FILE [--csv | --json] [--average]`
+class TableCommand {
+public:
+  explicit TableCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  std::string input_;
+  bool csv_ = false, json_ = false, average_ = false;
+};
+
+} // namespace bijam::app
