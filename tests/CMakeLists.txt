@@ -12,7 +12,7 @@ foreach(src ${test_sources})
   target_link_libraries(${name} PRIVATE bijam_sweeps bijam_compare Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE BIJAM_EXECUTABLE="$<TARGET_FILE:bijam>"
                                              BIJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(name STREQUAL "test_cli")
+  if(name MATCHES "_cli$")
     add_dependencies(${name} bijam)
   endif()
   # Tests tagged [validation] are long physics runs: they carry the ctest label

@@ -74,9 +74,11 @@ TEST_CASE("bad grid files are refused with a line naming the problem", "[sweeps]
   CHECK_THAT(message("delta = {from = 0.1, to = 0.5}\nxs = [0.1]\n"), Catch::Contains("step"));
   CHECK_THAT(message("delta = {from = 0.5, to = 0.1, step = 0.1}\nxs = [0.1]\n"),
              Catch::Contains("to >= from"));
-  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nbackend = \"lammps\"\n"), Catch::Contains("backend"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nbackend = \"lammps\"\n"),
+             Catch::Contains("backend"));
   CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nN = 1\n"), Catch::Contains("N must"));
-  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nrealisations = 0\n"), Catch::Contains("realisations"));
+  CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nrealisations = 0\n"),
+             Catch::Contains("realisations"));
   CHECK_THAT(message("delta = [0.5]\nxs = [\"a\"]\n"), Catch::Contains("number"));
 }
 
