@@ -19,11 +19,13 @@ void check_settings(const RunRequest& r, const FireSettings& s) {
                                  "(got {}, {}, {})",
                                  r.phi_init, r.phi0, r.phi_max));
   if (!(s.phi_step > 0.0 && s.phi_step <= r.phi_max - r.phi0))
-    throw InputError(fmt::format("phi step = {} must be positive and at most phi_max - phi0", s.phi_step));
+    throw InputError(
+        fmt::format("phi step = {} must be positive and at most phi_max - phi0", s.phi_step));
   if (!(s.j1_resolution > 0.0) || !(s.j2_resolution > 0.0))
     throw InputError("the phi_J1 and phi_J2 resolutions must be positive");
   if (!(s.minimisation.force_tolerance > 0.0))
-    throw InputError(fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
+    throw InputError(
+        fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
 }
 
 double law_constant(const ContactLaw& law) {
@@ -97,9 +99,9 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
                                      ? nullptr
                                      : make_minimiser(settings.decompression_minimiser);
 
-  Packing packing = request.initial ? *request.initial
-                                    : random_packing(request.composition, request.phi_init,
-                                                     request.seed);
+  Packing packing = request.initial
+                        ? *request.initial
+                        : random_packing(request.composition, request.phi_init, request.seed);
   if (request.initial)
     packing.set_phi(request.phi_init);
   const double skin = request.skin > 0.0 ? request.skin : default_skin(packing);
@@ -135,8 +137,8 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   MinimiserSettings minimisation = settings.minimisation;
   minimisation.energy_floor_per_particle =
       std::max(minimisation.energy_floor_per_particle, 1e-4 * locator.energy_threshold);
-  QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), minimisation,
-                           request.network, locator.energy_threshold);
+  QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), minimisation, request.network,
+                           locator.energy_threshold);
   driver.on_unconverged = [&](double phi, const MinimiserReport& report) {
     say(fmt::format("fire: minimisation at phi = {:.6f} did not converge: {} (E/N = {:.3e}, "
                     "max |F| = {:.3e})",

@@ -37,7 +37,8 @@ StateObservables QuasiStaticDriver::relax_at(double phi) {
     empty.in_backbone.assign(packing_->size(), false);
     s = observe_network(*packing_, empty, landscape_.law(), 0.0);
     std::vector<double> force;
-    const ForceSummary all = elastic_forces(*packing_, landscape_.neighbours(), landscape_.law(), force);
+    const ForceSummary all =
+        elastic_forces(*packing_, landscape_.neighbours(), landscape_.law(), force);
     s.energy_per_particle = all.energy / n;
     s.pressure = virial_pressure(all, packing_->box);
   } else {
