@@ -62,8 +62,8 @@ void write_lammps(const std::string& prefix, const char* name, const DemSystem& 
     std::perror(data.c_str());
     std::exit(1);
   }
-  // Masses follow bijam (m = 4 r^2, m_L = 1): LAMMPS sphere density in 2D is per
-  // area, so rho = m / (pi r^2) = 4 / pi for every disk.
+  // Masses follow bijam (m = 4 r^2, m_L = 1). This LAMMPS (2021) computes a disk's
+  // mass as a sphere's, 4/3 pi r^3 rho, also in 2D, so rho = 3 / (pi r) per disk.
   std::fprintf(f, "bijam configuration %s\n\n%zu atoms\n1 atom types\n\n", name, p.size());
   std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", p.box,
                p.box);
@@ -71,7 +71,7 @@ void write_lammps(const std::string& prefix, const char* name, const DemSystem& 
     const double x = p.pos[2 * i] - p.box * std::floor(p.pos[2 * i] / p.box);
     const double y = p.pos[2 * i + 1] - p.box * std::floor(p.pos[2 * i + 1] / p.box);
     std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g 0\n", i + 1, 2.0 * p.radius[i],
-                 4.0 / std::numbers::pi, x, y);
+                 3.0 / (std::numbers::pi * p.radius[i]), x, y);
   }
   std::fprintf(f, "\nVelocities\n\n");
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -80,8 +80,10 @@ void write_lammps(const std::string& prefix, const char* name, const DemSystem& 
   std::fclose(f);
   const std::string info = fmt::format("{}_{}.vars", prefix, name);
   f = std::fopen(info.c_str(), "w");
-  std::fprintf(f, "dt %.17g\nskin %.17g\nsteps %zu\nN %zu\n", dt, sys.neighbours().skin(), steps,
-               p.size());
+  // The elastic virial pressure, to check that LAMMPS sees the same forces.
+  std::fprintf(f, "dt %.17g\nskin %.17g\nsteps %zu\nN %zu\nvirial_pressure %.17g\n", dt,
+               sys.neighbours().skin(), steps, p.size(),
+               sys.totals().virial / (2.0 * p.box * p.box));
   std::fclose(f);
 }
 

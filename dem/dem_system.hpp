@@ -142,7 +142,8 @@ void DemSystem::compute_forces(const Law& law, const double* v, double strain_ra
     // d|r_ij|/dt = -alpha_dot: peculiar relative velocity along n plus the affine part.
     const double separating = (v[2 * c.i] - v[2 * c.j]) * c.nx +
                               (v[2 * c.i + 1] - v[2 * c.j + 1]) * c.ny + strain_rate * c.distance;
-    double gamma = gamma_pre_[pt] * std::sqrt(el.force / c.alpha);
+    // k_n = F_el / alpha, the secant stiffness; sqrt(R* alpha) is shared with pair().
+    double gamma = gamma_pre_[pt] * std::sqrt(law.secant_stiffness(c.alpha, c.reff));
     if constexpr (std::is_same_v<Law, Harmonic>) {
       // The linear dashpot jumps from 0 to gamma alpha_dot at first touch (and back
       // at separation), but the kicks sample it only at step times, each sample

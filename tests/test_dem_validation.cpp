@@ -1,0 +1,105 @@
+// Long physics validation of the DEM backend (ctest label "validation", left out
+// of the default run): rate convergence against FIRE at N = 1000, the default
+// rate's convergence and cost, and the two transitions at small delta.
+#include "dem/dem_backend.hpp"
+#include "fire/fire_backend.hpp"
+#include "packing/composition.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+using namespace bijam;
+
+namespace {
+
+RunRequest mixture(std::size_t n, std::uint64_t seed, const char* contact) {
+  RunRequest r;
+  r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
+  r.seed = seed;
+  r.contact = contact;
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v)
+    s += x;
+  return s / static_cast<double>(v.size());
+}
+
+} // namespace
+
+TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes; overdamped DEM "
+          "within 0.002 of FIRE at the slowest rate",
+          "[dem][fire][validation]") {
+  const std::vector<double> rates{1e-3, 3e-4, 1e-4, 3e-5}; // 1.5 decades
+  std::ostringstream table;
+  table << "seed  FIRE     | rate: overdamped / paper (DEM - FIRE)\n";
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const RunRequest r = mixture(1000, seed, "harmonic");
+    const RunResult f = run_fire(r, {});
+    REQUIRE(f.transitions.count == 1);
+    table << seed << "  " << f.transitions.phi_j1 << " |";
+    for (double rate : rates) {
+      double phi[2];
+      for (int k = 0; k < 2; ++k) {
+        DemSettings s;
+        s.rate = rate;
+        s.damping = k == 0 ? DampingRegime::Overdamped : DampingRegime::Paper;
+        const RunResult d = run_dem(r, s);
+        CHECK(d.transitions.count == 1);
+        phi[k] = d.transitions.phi_j1;
+      }
+      table << " " << rate << ": " << phi[0] - f.transitions.phi_j1 << " / "
+            << phi[1] - f.transitions.phi_j1 << ";";
+      if (rate == rates.back()) {
+        INFO("seed " << seed << " FIRE " << f.transitions.phi_j1 << " overdamped DEM " << phi[0]);
+        CHECK(std::abs(phi[0] - f.transitions.phi_j1) < 0.002);
+        CHECK(std::abs(phi[1] - f.transitions.phi_j1) < 0.01);
+      }
+    }
+    table << "\n";
+  }
+  WARN(table.str());
+}
+
+TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002, and a run "
+          "at N = 1000 takes under 5 minutes",
+          "[dem][validation]") {
+  const DemSettings defaults;
+  std::vector<double> at_default, at_half;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const RunRequest r = mixture(1000, seed, "hertz");
+    const RunResult a = run_dem(r, defaults);
+    CHECK(a.wall_seconds < 300.0);
+    DemSettings half = defaults;
+    half.rate = 0.5 * defaults.rate;
+    const RunResult b = run_dem(r, half);
+    at_default.push_back(a.transitions.phi_j1);
+    at_half.push_back(b.transitions.phi_j1);
+    WARN("seed " << seed << ": phi_J1 = " << a.transitions.phi_j1 << " at rate " << defaults.rate
+                 << " (" << a.wall_seconds << " s), " << b.transitions.phi_j1 << " at half ("
+                 << b.wall_seconds << " s)");
+  }
+  CHECK(std::abs(mean(at_half) - mean(at_default)) < 0.002);
+}
+
+TEST_CASE("delta = 0.15, X_S = 0.1, N = 1000: two transitions by both backends",
+          "[dem][fire][validation]") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    RunRequest r;
+    r.composition = composition_from_xs(0.15, 0.1, 1000);
+    r.seed = seed;
+    const RunResult d = run_dem(r, {});
+    const RunResult f = run_fire(r, {});
+    INFO("seed " << seed << ": DEM " << d.transitions.count
+                 << " transitions, phi_J1 = " << d.transitions.phi_j1 << "; FIRE "
+                 << f.transitions.count << ", phi_J1 = " << f.transitions.phi_j1);
+    CHECK(d.transitions.count == 2);
+    CHECK(f.transitions.count == 2);
+    // Where both see the large disks jam, they agree on where.
+    CHECK(std::abs(d.transitions.phi_j1 - f.transitions.phi_j1) < 0.01);
+  }
+}
