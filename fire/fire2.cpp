@@ -1,0 +1,173 @@
+#include "fire/fire2.hpp"
+
+#include "fire/builtin_minimisers.hpp"
+#include "packing/error.hpp"
+#include "packing/pair_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <variant>
+
+namespace bijam {
+
+Fire2Minimiser::Fire2Minimiser(const Fire2Parameters& parameters) : p_(parameters) {
+  const Fire2Parameters& p = p_;
+  if (!(p.dt_start > 0.0) || !(p.dt_max_factor >= 1.0) || !(p.dt_min_factor > 0.0) ||
+      !(p.dt_min_factor <= 1.0) || !(p.f_inc >= 1.0) || !(p.f_dec > 0.0 && p.f_dec < 1.0) ||
+      !(p.alpha_start >= 0.0 && p.alpha_start < 1.0) || !(p.f_alpha > 0.0 && p.f_alpha <= 1.0) ||
+      !(p.stable_fraction >= 0.0))
+    throw InputError(
+        fmt::format("FIRE parameters out of range: need dt_start > 0, dt_max_factor >= 1, "
+                    "0 < dt_min_factor <= 1, f_inc >= 1, 0 < f_dec < 1, 0 <= alpha_start < 1, "
+                    "0 < f_alpha <= 1, stable_fraction >= 0 (got {}, {}, {}, {}, {}, {}, {}, {})",
+                    p.dt_start, p.dt_max_factor, p.dt_min_factor, p.f_inc, p.f_dec, p.alpha_start,
+                    p.f_alpha, p.stable_fraction));
+}
+
+double Fire2Minimiser::stable_dt_start(EnergyLandscape& landscape) {
+  // Gershgorin: with unit masses the largest Hessian eigenvalue is at most the
+  // largest row sum, 2 sum_j |K_ij| over a disk's contacts, where a contact's
+  // 2x2 block has the tangent stiffness along n and -F/d across it.
+  const Packing& packing = landscape.packing();
+  row_sum_.assign(packing.size(), 0.0);
+  std::visit(
+      [&](const auto& law) {
+        for_each_contact(packing, landscape.neighbours(), [&](const Contact& c) {
+          const double k = std::max(law.tangent_stiffness(c.alpha, c.reff),
+                                    law.pair(c.alpha, c.reff).force / c.distance);
+          row_sum_[c.i] += 2.0 * k;
+          row_sum_[c.j] += 2.0 * k;
+        });
+      },
+      landscape.law());
+  const double lambda_max =
+      row_sum_.empty() ? 0.0 : *std::max_element(row_sum_.begin(), row_sum_.end());
+  if (!(lambda_max > 0.0) || !std::isfinite(lambda_max))
+    return p_.dt_start;
+  // Semi-implicit Euler is stable for dt < 2 / omega_max.
+  return p_.stable_fraction * 2.0 / std::sqrt(lambda_max) / p_.dt_max_factor;
+}
+
+MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const MinimiserSettings& s) {
+  Packing& packing = landscape.packing();
+  const std::size_t n = packing.size();
+  const std::size_t dofs = 2 * n;
+  const double force_tol2 = s.force_tolerance * s.force_tolerance;
+  const double energy_floor = s.energy_floor_per_particle * static_cast<double>(n);
+
+  MinimiserReport report;
+  ForceSummary summary = landscape.evaluate(force_);
+  report.force_evaluations = 1;
+
+  const double dt_start = p_.stable_fraction > 0.0 ? stable_dt_start(landscape) : p_.dt_start;
+  double dt_max = p_.dt_max_factor * dt_start;
+  const double dt_min = p_.dt_min_factor * dt_start;
+  velocity_.assign(dofs, 0.0);
+  double dt = dt_start;
+  double alpha = p_.alpha_start;
+  std::size_t n_positive = 0;
+  std::size_t n_negative = 0;
+  std::size_t step = 0;
+  double max_force2 = 0.0;
+  for (;;) {
+    double* x = packing.pos.data();
+    double* v = velocity_.data();
+    const double* f = force_.data();
+
+    // Power, |F|^2 and the convergence test in one sweep over the new forces.
+    double power = 0.0;
+    double force_norm2 = 0.0;
+    max_force2 = 0.0;
+    for (std::size_t k = 0; k < dofs; k += 2) {
+      power += f[k] * v[k] + f[k + 1] * v[k + 1];
+      const double fi2 = f[k] * f[k] + f[k + 1] * f[k + 1];
+      force_norm2 += fi2;
+      max_force2 = std::max(max_force2, fi2);
+    }
+
+    if (!std::isfinite(summary.energy) || !std::isfinite(force_norm2)) {
+      report.status = fmt::format("stopped: non-finite energy or force after {} steps", step);
+      break;
+    }
+    if (max_force2 < force_tol2) {
+      report.converged = true;
+      report.status =
+          fmt::format("converged: max force below {:.3g} after {} steps", s.force_tolerance, step);
+      break;
+    }
+    if (summary.energy < energy_floor) {
+      report.converged = true;
+      report.status = fmt::format("converged: energy per particle below {:.3g} after {} steps",
+                                  s.energy_floor_per_particle, step);
+      break;
+    }
+    if (step >= s.max_iterations) {
+      report.status = fmt::format("not converged: reached the limit of {} steps", s.max_iterations);
+      break;
+    }
+
+    if (power > 0.0) {
+      ++n_positive;
+      n_negative = 0;
+      if (n_positive > p_.n_delay) {
+        dt = std::min(dt * p_.f_inc, dt_max);
+        alpha *= p_.f_alpha;
+      }
+    } else {
+      n_positive = 0;
+      if (++n_negative > p_.n_p_negative_max) {
+        report.status = fmt::format("not converged: power F.v <= 0 for more than {} consecutive "
+                                    "steps (stuck) after {} steps",
+                                    p_.n_p_negative_max, step);
+        break;
+      }
+      // The paper counts steps from 1: its i < N_delay is step + 1 < n_delay here.
+      if (!(p_.initial_delay && step + 1 < p_.n_delay)) {
+        if (dt * p_.f_dec >= dt_min)
+          dt *= p_.f_dec;
+        alpha = p_.alpha_start;
+      }
+      // Undo half of the last move, which overshot: the paper's inertia correction.
+      for (std::size_t k = 0; k < dofs; ++k) {
+        x[k] -= 0.5 * dt * v[k];
+        v[k] = 0.0;
+      }
+    }
+
+    // Semi-implicit Euler with the FIRE mixing applied to the updated velocity.
+    double velocity_norm2 = 0.0;
+    for (std::size_t k = 0; k < dofs; ++k) {
+      v[k] += dt * f[k];
+      velocity_norm2 += v[k] * v[k];
+    }
+    const double keep = 1.0 - alpha;
+    const double steer = force_norm2 > 0.0 ? alpha * std::sqrt(velocity_norm2 / force_norm2) : 0.0;
+    for (std::size_t k = 0; k < dofs; ++k) {
+      v[k] = keep * v[k] + steer * f[k];
+      x[k] += dt * v[k];
+    }
+
+    summary = landscape.evaluate(force_);
+    ++report.force_evaluations;
+    ++step;
+    if (p_.stable_fraction > 0.0 && p_.stable_refresh > 0 && step % p_.stable_refresh == 0) {
+      dt_max = p_.dt_max_factor * stable_dt_start(landscape);
+      dt = std::min(dt, dt_max);
+    }
+  }
+  report.iterations = step;
+  report.energy = summary.energy;
+  report.max_force = std::sqrt(max_force2);
+  return report;
+}
+
+namespace detail {
+
+std::vector<NamedFactory> fire2_minimisers() {
+  return {{"fire", [] { return std::make_unique<Fire2Minimiser>(); }}};
+}
+
+} // namespace detail
+
+} // namespace bijam
