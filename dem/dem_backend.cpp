@@ -103,6 +103,14 @@ struct StageRecord {
 
 } // namespace
 
+// The rigidity onset read from a dynamic trace. Below phi_J the disks still
+// collide, and those collisions carry an elastic pressure of their own (paper
+// damping at rate 1e-4: 1e-6 to 3e-6 harmonic, 1e-8 to 5e-8 Hertz), so the
+// threshold sits about ten times above that gas, yet low on the jammed branch:
+// on N = 256 decompressions it is crossed within 1e-4 in phi of the samples where
+// n_L drops to zero (harmonic P ~ 0.5 (phi - phi_J), so 2e-5 is 4e-5 in phi; Hertz
+// P ~ (phi - phi_J)^(3/2), 1e-7 within a few 1e-5). Faster runs carry a hotter gas
+// and may need a higher threshold.
 double dem_default_pressure_threshold(const std::string& contact) {
   return contact == "hertz" ? 1e-7 : 2e-5;
 }
@@ -377,6 +385,8 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("relax_damping", relax_drag);
   p.set("steps_per_collision", static_cast<std::int64_t>(settings.steps_per_collision));
   p.set("t_c", tc);
+  p.set("t_c_unit",
+        std::string(out.contact == "hertz" ? "sqrt(m_L / (E_star d_L))" : "sqrt(m_L / k)"));
   p.set("t_c_min", ts.t_c_min / tc);
   p.set("t_c_min_pair", std::string(ts.fastest));
   p.set("dt", dt / tc);

@@ -18,14 +18,21 @@ enum class DampingRegime {
 // large disks (Hertz: at a largest overlap of reference_strain d_L). Energies are
 // in the law's units (k d_L^2, E* d_L^3), the same as the trace's elastic energy.
 struct DemSettings {
-  double rate = 1e-4;             // peak compression rate eps_dot * t_c (dimensionless)
+  // Peak compression rate eps_dot * t_c (dimensionless). The default is the fastest
+  // rate of a factor-2 ladder whose halving moved the mean phi_J1 of the 50:50
+  // mixture (Hertz, N = 1000, seeds 1-3, paper damping) by less than 0.002:
+  // 2e-4 -> 1e-4 moved it by +0.0051, 1e-4 -> 5e-5 by +0.0007 (0.8446 -> 0.8453);
+  // tests/test_dem_validation.cpp re-measures it.
+  double rate = 1e-4;
   double decompression_ratio = 2; // decompression this many times slower (the paper's 2:1)
   double restitution = 0.9;       // e in (0, 1]
   DampingRegime damping = DampingRegime::Paper;
-  double background_damping = 0; // in units of 1/t_c; 0: the regime's default
-  int steps_per_collision = 50;  // dt = t_c / n
-  double v0 = 1e-2;              // initial velocities uniform in [-v0, v0] (units d_L / t_c)
-  double relax_kinetic_threshold = 1e-12; // stage II ends below this KE per particle
+  // Drag -gamma_b m v on peculiar velocities, in units of 1/t_c; 0: the regime's
+  // default (paper: none outside stage II; overdamped: 1 in every stage).
+  double background_damping = 0;
+  int steps_per_collision = 50; // dt = t_c / n
+  double v0 = 1e-2;             // initial velocities uniform in [-v0, v0] (units d_L / t_c)
+  double relax_kinetic_threshold = 1e-12; // stage II ends below this KE per disk (law units)
   double sample_dphi = 1e-4;              // trace spacing in phi along stages III and IV
 
   // Rates are eps_dot = |dL/dt| / L(phi0), peak values of the cosine ramps.
@@ -44,7 +51,9 @@ struct DemSettings {
   // Rigidity on the decompression branch: pressure above this (law units, force
   // per length); 0 takes the law's default (dem_default_pressure_threshold).
   double pressure_threshold = 0;
-  int persistence = 3; // consecutive unjammed samples that end the rigid stretch
+  // Consecutive unjammed samples that end the rigid stretch: a rearrangement can
+  // dip the pressure of a jammed packing below the threshold for a sample or two.
+  int persistence = 3;
 };
 
 // Everything run_dem would reject (InputError), checked before any work.

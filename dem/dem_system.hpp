@@ -194,14 +194,15 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     const double t_new = t_start + static_cast<double>(k) * dt;
     const double l_new = box.box(t_new);
     const double s = l_new / packing_.box;
+    // The prediction needs only F(t), so it rides along with the first kick.
     for (std::size_t q = 0; q < n2; ++q) {
-      v[q] = c * v[q] + h * f[q] * im[q];
+      const double kick = h * f[q] * im[q];
+      v[q] = c * v[q] + kick;
       x[q] = (x[q] + dt * v[q]) * s;
+      vp[q] = c * (v[q] + kick);
     }
     packing_.box = l_new;
     list_.update(packing_);
-    for (std::size_t q = 0; q < n2; ++q)
-      vp[q] = c * (v[q] + h * f[q] * im[q]);
     compute_forces(law, vp, box.strain_rate(t_new));
     double ke = 0.0;
     for (std::size_t q = 0; q < n2; ++q) {

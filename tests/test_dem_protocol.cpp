@@ -144,7 +144,8 @@ TEST_CASE("the result carries every setting and the states at the transitions", 
   CHECK(at.pressure > number(out, "pressure_threshold"));
 }
 
-TEST_CASE("same request, same result; same seed, same initial disks as FIRE", "[dem][protocol]") {
+TEST_CASE("same request same result, and the same seed gives the same initial disks as FIRE",
+          "[dem][protocol]") {
   const RunRequest r = small_request("hertz", 64, 9);
   DemSettings s = fast();
   s.damping = DampingRegime::Overdamped;

@@ -31,7 +31,7 @@ double mean(const std::vector<double>& v) {
 
 } // namespace
 
-TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes; overdamped DEM "
+TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes, overdamped DEM "
           "within 0.002 of FIRE at the slowest rate",
           "[dem][fire][validation]") {
   const std::vector<double> rates{1e-3, 3e-4, 1e-4, 3e-5}; // 1.5 decades
