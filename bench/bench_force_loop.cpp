@@ -8,20 +8,29 @@
 #include "packing/neighbour_list.hpp"
 #include "packing/pair_forces.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <time.h>
 #include <vector>
 
 using namespace bijam;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// CPU time of this process rather than wall time, so that other jobs sharing the
+// machine inflate the numbers less (caches are still shared).
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+double seconds_since(double t0) {
+  return Clock::now() - t0;
 }
 
 struct Case {
@@ -45,8 +54,8 @@ int main(int argc, char** argv) {
   };
   const std::vector<ContactLaw> laws = {Harmonic{}, Hertz{}};
 
-  std::printf("N = %zu, phi = %.2f, %d repeats, skin = default_skin (r_S / 2)\n\n", n, phi,
-              repeats);
+  std::printf("N = %zu, phi = %.2f, %d repeats, skin = default_skin (r_S / 2), CPU time\n\n", n,
+              phi, repeats);
   std::printf("%-15s %-8s %8s %8s %10s %9s %11s %11s %10s %10s\n", "case", "law", "pairs/N",
               "cont/N", "<alpha>", "fire_its", "ns/pair", "ns/contact", "eval_us", "fire_it/s");
   for (const Case& k : cases) {

@@ -23,16 +23,19 @@ struct Fire2Parameters {
   double f_alpha = 0.99;
   std::size_t n_p_negative_max = 2000; // consecutive P <= 0 steps before giving up
   bool initial_delay = true;           // no dt cut or alpha reset in the first n_delay steps
-  // FIRE is fastest when dt_max is just below the stability limit 2 / omega_max of
-  // the integrator: above it every stretch of acceleration ends in an overshoot
-  // and an alpha reset (harmonic packings at dt_start = 0.1 took 10-50x more steps
-  // than below it), while far below it Hertz packings near jamming, whose
-  // stiffness vanishes with the overlap, crawl. When positive, each minimisation
-  // sets dt_max to this fraction of 2 / omega_max, with omega_max^2 bounded from
-  // the contact stiffnesses at its start, and dt_start = dt_max / dt_max_factor;
-  // 0 uses dt_start as given. dt_start also stands in when there are no contacts.
+  // FIRE is fastest when dt_max sits just below the stability limit 2 / omega_max
+  // of the integrator: above it each stretch of acceleration ends in an overshoot
+  // and an alpha reset (harmonic packings at dt_start = 0.1, dt_max = 1 took
+  // 10-50x more steps than below it), while far below it Hertz packings near
+  // jamming, whose stiffness vanishes with the overlap, crawl. When positive,
+  // dt_max is set to this fraction of 2 / omega_max, with omega_max^2 bounded
+  // from the contact stiffnesses at the start of each minimisation and again
+  // every stable_refresh steps (overlaps, and so Hertz stiffnesses, change a lot
+  // while a random packing relaxes), and dt_start = dt_max / dt_max_factor.
+  // 0 uses the paper's fixed dt_start as given; dt_start also stands in while
+  // there are no contacts.
   double stable_fraction = 0.8;
-  std::size_t stable_refresh = 0; // EXPERIMENT
+  std::size_t stable_refresh = 200;
 };
 
 class Fire2Minimiser : public Minimiser {

@@ -170,8 +170,10 @@ MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const Minim
       break;
   }
 
-  // The last evaluation may have been a probe; leave the packing at the best point.
+  // The last evaluation may have been a probe; leave the packing at the best
+  // point, with a neighbour list that is valid for it.
   packing.pos = o.best_pos;
+  landscape.neighbours().update(packing);
   MinimiserReport report;
   report.converged = o.converged;
   report.iterations = o.evaluations;
