@@ -15,9 +15,9 @@ struct FireSettings {
   // swapping only this one checks that phi_J does not depend on the minimiser.
   std::string decompression_minimiser;
   MinimiserSettings minimisation;
-  double phi_step = 0.005;      // coarse step of the compression and decompression branches
-  double j1_resolution = 1e-5;  // bracket width on phi_J1 after bisection
-  double j2_resolution = 1e-4;  // bracket width on phi_J2 after bisection
+  double phi_step = 0.005;     // coarse step of the compression and decompression branches
+  double j1_resolution = 1e-5; // bracket width on phi_J1 after bisection
+  double j2_resolution = 1e-4; // bracket width on phi_J2 after bisection
 };
 
 // Quasi-static compress-and-minimise: phi_init -> phi0 (one affine jump and a

@@ -40,8 +40,7 @@ public:
   // Each trial decompresses from the lowest phi known to satisfy `holds`, as a
   // continued decompression would, and is appended to the branch. Returns the
   // index (in the branch) of the lowest state found that satisfies `holds`.
-  std::size_t bisect(RecordedBranch& branch, std::size_t upper, double phi_lower,
-                     double resolution,
+  std::size_t bisect(RecordedBranch& branch, std::size_t upper, double phi_lower, double resolution,
                      const std::function<bool(const StateObservables&)>& holds);
 
   void restore(const RecordedBranch& branch, std::size_t index);

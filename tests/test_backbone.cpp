@@ -187,7 +187,7 @@ TEST_CASE("a small disk caged by a jammed lattice is a rattler, its cage is not"
   }
 }
 
-TEST_CASE("pruning removes a dangling chain; the paper rule calls Z = 3 marginal", "[backbone]") {
+TEST_CASE("pruning removes a dangling chain, the paper rule calls Z = 3 marginal", "[backbone]") {
   // A hexagon of seven disks (every disk has >= 3 contacts: a 3-core) with a
   // chain of three disks hanging radially off its outer disk 1.
   Packing p;

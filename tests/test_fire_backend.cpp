@@ -34,9 +34,19 @@ TEST_CASE("50:50 mixture at N = 256 jams once, near phi = 0.84", "[fire][physics
     CHECK(r.converged);
     CHECK(r.transitions.count == 1);
     REQUIRE(r.state_j1);
-    // At phi_J1 the packing is rigid: most large disks are in the backbone.
-    CHECK(r.state_j1->observables.n_large > 0.8);
+    // phi_J1 coincides with the jump of n_L: most large disks are in the backbone
+    // at phi_J1 (Z >= 4; at isostaticity many have Z = 3, so not all), none just below.
+    CHECK(r.state_j1->observables.n_large > 0.5);
     CHECK(r.state_j1->observables.energy_per_particle > 1e-16);
+    const Trace* dec = r.trace("decompression");
+    REQUIRE(dec);
+    const StateObservables* below = nullptr;
+    for (const auto& s : dec->states)
+      if (s.phi < r.transitions.phi_j1 && (!below || s.phi > below->phi))
+        below = &s;
+    REQUIRE(below);
+    CHECK(below->n_large == 0.0);
+    CHECK(r.transitions.phi_j1 - below->phi < 2e-5);
     phis.push_back(r.transitions.phi_j1);
   }
   const double m = mean(phis);

@@ -139,7 +139,7 @@ TEST_CASE("a sweep killed with SIGKILL and resumed equals an uninterrupted one",
   CHECK_THAT(said, Catch::Contains("0 run now"));
 }
 
-TEST_CASE("shards merge into the unsharded table; --jobs does not change results",
+TEST_CASE("shards merge into the unsharded table, and --jobs does not change results",
           "[sweeps][cli]") {
   Workdir w;
   write(w / "g.toml", small_grid);
