@@ -105,14 +105,14 @@ struct StageRecord {
 
 // The rigidity onset read from a dynamic trace. Below phi_J the disks still
 // collide, and those collisions carry an elastic pressure of their own (paper
-// damping at rate 1e-4: 1e-6 to 3e-6 harmonic, 1e-8 to 5e-8 Hertz), so the
-// threshold sits about ten times above that gas, yet low on the jammed branch:
-// on N = 256 decompressions it is crossed within 1e-4 in phi of the samples where
-// n_L drops to zero (harmonic P ~ 0.5 (phi - phi_J), so 2e-5 is 4e-5 in phi; Hertz
-// P ~ (phi - phi_J)^(3/2), 1e-7 within a few 1e-5). Faster runs carry a hotter gas
-// and may need a higher threshold.
+// damping at the default rate, N = 256: 1e-6 to 3e-6 harmonic, 3e-8 to 1.1e-7
+// Hertz), so the threshold sits about ten times above that gas, yet low on the
+// jammed branch: harmonic P ~ 0.5 (phi - phi_J), so 2e-5 is 4e-5 in phi above
+// where the pressure extrapolates to zero; Hertz P ~ (0.33 (phi - phi_J))^(3/2), so
+// 1e-6 is 3e-4 above it, inside the 5e-4 over which n_L collapses to zero.
+// Faster runs carry a hotter gas; run_dem warns when it reaches the threshold.
 double dem_default_pressure_threshold(const std::string& contact) {
-  return contact == "hertz" ? 1e-7 : 2e-5;
+  return contact == "hertz" ? 1e-6 : 2e-5;
 }
 
 void check_dem_settings(const RunRequest& r, const DemSettings& s) {
@@ -350,6 +350,23 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     list.build(p);
     return capture_state(p, list, law, request.network, snap->kinetic);
   };
+  // Below phi_J1 the disks still collide, and the elastic pressure of those
+  // collisions grows with the kinetic energy the run leaves in them (faster rates,
+  // weaker damping). Where it reaches the threshold, phi_J1 marks where the gas
+  // stops looking rigid rather than where the packing unjams: say so. The window
+  // starts 0.002 below phi_J1, clear of the decay of the last contacts.
+  double gas_pressure = 0.0;
+  if (out.transitions.count > 0) {
+    for (const StateObservables& st : decompression.trace.states)
+      if (st.phi <= out.transitions.phi_j1 - 0.002 && st.phi >= out.transitions.phi_j1 - 0.012)
+        gas_pressure = std::max(gas_pressure, st.pressure);
+    if (gas_pressure > loc.pressure_threshold / 3.0)
+      out.warnings.push_back(fmt::format(
+          "the unjammed states just below phi_J1 reach a pressure of {:.3g}, within a factor 3 "
+          "of the rigidity threshold {:.3g}: phi_J1 may mark the colliding gas, not the "
+          "unjamming; use a lower rate or a higher pressure threshold",
+          gas_pressure, loc.pressure_threshold));
+  }
   if (out.transitions.count > 0)
     out.state_j1 = capture(out.transitions.index_j1);
   if (out.transitions.index_j2)
@@ -382,7 +399,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("damping_psi", psi);
   p.set("damping_psi_closed_form", closed_form_psi(law, settings.restitution));
   p.set("background_damping", background);
-  p.set("relax_damping", relax_drag);
+  p.set("relax_damping", settings.relax_damping);
   p.set("steps_per_collision", static_cast<std::int64_t>(settings.steps_per_collision));
   p.set("t_c", tc);
   p.set("t_c_unit",
@@ -406,6 +423,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("ns_threshold", loc.ns_threshold);
   p.set("j2_min_gap", loc.min_gap);
   p.set("persistence", static_cast<std::int64_t>(loc.persistence));
+  p.set("gas_pressure_below_j1", gas_pressure);
   for (const StageRecord& s : stages) {
     const std::string k = std::string("stage_") + s.name + "_";
     p.set(k + "phi_start", s.phi_start);
