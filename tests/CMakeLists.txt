@@ -18,6 +18,10 @@ foreach(src ${test_sources})
   # Tests tagged [validation] are long physics runs: they carry the ctest label
   # "validation" and are left out of the default run (ctest -LE validation).
   catch_discover_tests(${name} TEST_SPEC "~[validation]" TEST_PREFIX "${name}: ")
-  catch_discover_tests(${name} TEST_SPEC "[validation]" TEST_PREFIX "${name}: "
-                       PROPERTIES LABELS validation)
+  file(READ ${src} text)
+  string(FIND "${text}" "[validation]" has_validation)
+  if(has_validation GREATER -1)
+    catch_discover_tests(${name} TEST_SPEC "[validation]" TEST_PREFIX "${name}: "
+                         PROPERTIES LABELS validation)
+  endif()
 endforeach()
