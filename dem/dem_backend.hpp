@@ -18,10 +18,10 @@ enum class DampingRegime {
 // large disks (Hertz: at a largest overlap of reference_strain d_L). Energies are
 // in the law's units (k d_L^2, E* d_L^3), the same as the trace's elastic energy.
 struct DemSettings {
-  // Peak compression rate eps_dot * t_c (dimensionless). The default is the fastest
-  // rate of a factor-2 ladder whose halving moved the mean phi_J1 of the 50:50
-  // mixture (Hertz, N = 1000, seeds 1-3, paper damping) by less than 0.002:
-  // 2e-4 -> 1e-4 moved it by +0.0051, 1e-4 -> 5e-5 by +0.0007 (0.8446 -> 0.8453);
+  // Peak compression rate eps_dot * t_c (dimensionless). Halving the default moves
+  // the mean phi_J1 of the 50:50 mixture (Hertz, N = 1000, seeds 1-3, paper
+  // damping) by +0.0012 (0.8455 -> 0.8467), under the 0.002 asked for, in about
+  // 20 s per run on one core; 2e-4 -> 1e-4 moved it by +0.0001.
   // tests/test_dem_validation.cpp re-measures it.
   double rate = 1e-4;
   double decompression_ratio = 2; // decompression this many times slower (the paper's 2:1)
