@@ -1,6 +1,7 @@
 #pragma once
 
 #include "backbone/contact_network.hpp"
+#include "backbone/run_result.hpp"
 #include "backbone/transitions.hpp"
 #include "packing/composition.hpp"
 #include "packing/packing.hpp"
@@ -29,5 +30,9 @@ struct RunRequest {
   // Called with one short line now and then while the run goes on; may be empty.
   std::function<void(const std::string&)> progress;
 };
+
+// Records what both backends share of a request (composition, seed, branch
+// limits, network and locator options) under the same names in every result file.
+void record_request_parameters(Parameters& p, const RunRequest& r);
 
 } // namespace bijam

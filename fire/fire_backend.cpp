@@ -58,18 +58,7 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   p.set("minimiser", s.minimiser);
   p.set("decompression_minimiser",
         s.decompression_minimiser.empty() ? s.minimiser : s.decompression_minimiser);
-  p.set("seed", static_cast<std::int64_t>(r.seed));
-  p.set("delta", r.composition.delta);
-  p.set("xs_requested", r.composition.xs_requested);
-  p.set("xs", r.composition.xs);
-  p.set("fn", r.composition.fn);
-  p.set("N", static_cast<std::int64_t>(r.composition.total()));
-  p.set("N_L", static_cast<std::int64_t>(r.composition.n_large));
-  p.set("N_S", static_cast<std::int64_t>(r.composition.n_small));
-  p.set("initial_configuration", std::string(r.initial ? "given" : "random"));
-  p.set("phi_init", r.phi_init);
-  p.set("phi0", r.phi0);
-  p.set("phi_max", r.phi_max);
+  record_request_parameters(p, r);
   p.set("phi_step", s.phi_step);
   p.set("j1_resolution", s.j1_resolution);
   p.set("j2_resolution", s.j2_resolution);
@@ -78,14 +67,8 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
         std::max(s.minimisation.energy_floor_per_particle, 1e-4 * r.locator.energy_threshold));
   p.set("max_iterations", static_cast<std::int64_t>(s.minimisation.max_iterations));
   p.set("skin", skin);
-  p.set("backbone_rule", std::string(r.network.rule == BackboneRule::Paper ? "paper" : "pruned"));
-  p.set("contact_energy_floor", r.network.contact_energy_floor);
   p.set("rigidity_criterion", std::string("energy"));
   p.set("energy_threshold", r.locator.energy_threshold);
-  p.set("ns_threshold", r.locator.ns_threshold);
-  p.set("ns_normalisation", std::string(r.locator.ns_of_all ? "all" : "species"));
-  p.set("j2_min_gap", r.locator.min_gap);
-  p.set("persistence", static_cast<std::int64_t>(r.locator.persistence));
 }
 
 } // namespace
