@@ -376,18 +376,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("backend", std::string("dem"));
   p.set("contact", out.contact);
   p.set(out.contact == "hertz" ? "E_star" : "k", 1.0);
-  p.set("seed", static_cast<std::int64_t>(request.seed));
-  p.set("delta", request.composition.delta);
-  p.set("xs_requested", request.composition.xs_requested);
-  p.set("xs", request.composition.xs);
-  p.set("fn", request.composition.fn);
-  p.set("N", static_cast<std::int64_t>(request.composition.total()));
-  p.set("N_L", static_cast<std::int64_t>(request.composition.n_large));
-  p.set("N_S", static_cast<std::int64_t>(request.composition.n_small));
-  p.set("initial_configuration", std::string(request.initial ? "given" : "random"));
-  p.set("phi_init", request.phi_init);
-  p.set("phi0", request.phi0);
-  p.set("phi_max", request.phi_max);
+  record_request_parameters(p, request);
   p.set("units", std::string("d_L = 1, m_L = 1, law constant = 1; times in t_c"));
   p.set("rate", settings.rate);
   p.set("decompression_rate", settings.rate / settings.decompression_ratio);
@@ -415,13 +404,9 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("sample_dphi", settings.sample_dphi);
   p.set("overlap_guard", settings.overlap_guard);
   p.set("skin", skin);
-  p.set("backbone_rule",
-        std::string(request.network.rule == BackboneRule::Paper ? "paper" : "pruned"));
-  p.set("contact_energy_floor", request.network.contact_energy_floor);
   p.set("rigidity_criterion", std::string("pressure"));
   p.set("pressure_threshold", loc.pressure_threshold);
-  p.set("ns_threshold", loc.ns_threshold);
-  p.set("j2_min_gap", loc.min_gap);
+  // The DEM's own persistence replaces the request's.
   p.set("persistence", static_cast<std::int64_t>(loc.persistence));
   p.set("gas_pressure_below_j1", gas_pressure);
   for (const StageRecord& s : stages) {
