@@ -14,7 +14,9 @@ namespace bijam {
 struct MinimiserSettings {
   // Converged when the largest net force on any disk, |F_i|, is below this
   // (units: k d_L for harmonic, E* d_L^2 for Hertz).
-  double force_tolerance = 1e-13;
+  // 1e-11 decides rigidity with a wide margin: a state at the 1e-16 energy
+  // threshold carries contact forces of order 1e-8 (harmonic) to 1e-10 (Hertz).
+  double force_tolerance = 1e-11;
   // Also converged when the energy per disk is below this: the state is then
   // unjammed by many orders of magnitude and further descent changes nothing.
   double energy_floor_per_particle = 1e-30;

@@ -1,5 +1,8 @@
 #include "fire/quasistatic.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace bijam {
 
 void RecordedBranch::add(const StateObservables& s, const Packing& p) {
@@ -15,9 +18,33 @@ QuasiStaticDriver::QuasiStaticDriver(Packing& packing, const ContactLaw& law, do
     : packing_(&packing), landscape_(packing, law, skin), minimiser_(std::move(minimiser)),
       settings_(settings), network_(network), unjammed_energy_(unjammed_energy) {}
 
+namespace {
+
+// Positions carry a rounding error of about eps L, so no minimiser can push the
+// net force on a disk much below a few contacts' worth of eps L k: a tolerance
+// under that floor is raised to it, or the minimisation would never end.
+double round_off_force(const Packing& p, const NeighbourList& list, const ContactLaw& law) {
+  double k_max = 0.0;
+  std::visit(
+      [&](const auto& l) {
+        for_each_contact(p, list, [&](const Contact& c) {
+          k_max = std::max(k_max, l.tangent_stiffness(c.alpha, c.reff));
+        });
+      },
+      law);
+  return 16.0 * std::numeric_limits<double>::epsilon() * p.box * k_max;
+}
+
+} // namespace
+
 StateObservables QuasiStaticDriver::relax_at(double phi) {
   packing_->set_phi(phi);
-  const MinimiserReport report = minimiser_->minimise(landscape_, settings_);
+  landscape_.neighbours().update(*packing_);
+  MinimiserSettings settings = settings_;
+  settings.force_tolerance =
+      std::max(settings.force_tolerance,
+               round_off_force(*packing_, landscape_.neighbours(), landscape_.law()));
+  const MinimiserReport report = minimiser_->minimise(landscape_, settings);
   ++minimisations_;
   if (!report.converged) {
     ++unconverged_;
