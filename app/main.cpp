@@ -1,3 +1,5 @@
+#include "app/export_command.hpp"
+#include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "app/sweep_commands.hpp"
 #include "dem/instability.hpp"
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
   bijam::app::SweepCommand sweep(app);
   bijam::app::MergeCommand merge(app);
   bijam::app::TableCommand table(app);
+  bijam::app::ExportCommand export_command(app);
+  bijam::app::RenderCommand render(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';
@@ -72,6 +76,10 @@ int main(int argc, char** argv) {
       return merge.execute();
     if (table.command()->parsed())
       return table.execute();
+    if (export_command.command()->parsed())
+      return export_command.execute();
+    if (render.command()->parsed())
+      return render.execute();
     return fail(2, "no command given; commands are: " + commands);
   } catch (const bijam::InputError& e) {
     return fail(2, e.what());

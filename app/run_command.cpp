@@ -4,6 +4,7 @@
 #include "backbone/run_record.hpp"
 #include "fire/minimiser.hpp"
 #include "packing/composition.hpp"
+#include "packing/configuration_io.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/error.hpp"
 
@@ -95,9 +96,16 @@ RunOptions::RunOptions(CLI::App& cmd) {
                 ->group(composition);
   fn_opt_ = cmd.add_option("--fn", fn_, "small-disk number fraction f_n = N_S / N, in [0, 1]")
                 ->group(composition);
-  cmd.add_option("-N", n_, "number of disks, at least 2")
-      ->capture_default_str()
-      ->group(composition);
+  n_opt_ = cmd.add_option("-N", n_, "number of disks, at least 2")
+               ->capture_default_str()
+               ->group(composition);
+  init_opt_ = cmd.add_option("--init", init_,
+                             "start from this configuration instead of a random one: extended "
+                             "XYZ, LAMMPS data (atom_style sphere) or LAMMPS dump; its box, "
+                             "positions and two radii give delta and the composition (so no "
+                             "--delta, --xs, --fn, -N), lengths are rescaled to d_L = 1 and the "
+                             "packing affinely to --phi-init")
+                  ->group(composition);
   seed_ = std::to_string(rq.seed);
   cmd.add_option("--seed", seed_, "seed of the random initial configuration, 0 to 2^64 - 1")
       ->type_name("UINT")
@@ -297,11 +305,18 @@ RunSpec RunOptions::spec() const {
   else
     bad(fmt::format("unknown damping regime '{}': allowed are paper, overdamped", damping_));
 
-  if (delta_opt_->count() == 0)
+  const bool from_file = init_opt_->count() > 0;
+  if (from_file)
+    for (const CLI::Option* o : {delta_opt_, xs_opt_, fn_opt_, n_opt_})
+      if (o->count() > 0)
+        bad(fmt::format("{} and --init both given: with --init the composition comes from the "
+                        "file's disks",
+                        o->get_name()));
+  if (delta_opt_->count() == 0 && !from_file)
     bad("--delta is required: the size ratio r_S / r_L, in (0, 1]");
   if (xs_opt_->count() > 0 && fn_opt_->count() > 0)
     bad("--xs and --fn both given: give the composition as exactly one of them");
-  if (xs_opt_->count() == 0 && fn_opt_->count() == 0)
+  if (xs_opt_->count() == 0 && fn_opt_->count() == 0 && !from_file)
     bad("no composition given: give exactly one of --xs (small-disk area fraction X_S) or --fn "
         "(number fraction N_S / N)");
   {
@@ -317,8 +332,21 @@ RunSpec RunOptions::spec() const {
   if (n_ < 2)
     bad(fmt::format("N = {} is too small: N must be at least 2", n_));
   const auto n = static_cast<std::size_t>(n_);
-  rq.composition = xs_opt_->count() > 0 ? composition_from_xs(delta_, xs_, n)
-                                        : composition_from_fn(delta_, fn_, n);
+  init_note_.clear();
+  if (from_file) {
+    ReadConfiguration c = read_configuration_file(init_);
+    rq.composition = composition_of(c.packing);
+    if (rq.composition.total() < 2)
+      bad(fmt::format("{} holds {} disk: a packing needs at least 2", init_,
+                      rq.composition.total()));
+    if (c.length_scale != 1.0)
+      init_note_ = fmt::format("{}: large diameter {}, lengths rescaled by {} to d_L = 1", init_,
+                               1.0 / c.length_scale, c.length_scale);
+    rq.initial = std::move(c.packing);
+  } else {
+    rq.composition = xs_opt_->count() > 0 ? composition_from_xs(delta_, xs_, n)
+                                          : composition_from_fn(delta_, fn_, n);
+  }
 
   if (!(rq.phi_init > 0.0 && rq.phi_init < rq.phi0 && rq.phi0 < rq.phi_max && rq.phi_max < 1.0))
     bad(fmt::format("packing fractions out of order: need 0 < --phi-init < --phi0 < --phi-max "
@@ -406,6 +434,8 @@ RunCommand::RunCommand(CLI::App& parent) {
 
 int RunCommand::execute() const {
   RunSpec spec = options_->spec();
+  if (!quiet_ && !options_->init_note().empty())
+    std::cerr << options_->init_note() << std::endl;
   if (output_opt_->count() > 0)
     check_output_writable(output_);
   if (!quiet_)

@@ -23,6 +23,8 @@ public:
 
   // The validated spec; throws InputError naming what is wrong and what is allowed.
   RunSpec spec() const;
+  // After spec(): a line for the user when the --init file's lengths were rescaled, else empty.
+  const std::string& init_note() const { return init_note_; }
 
 private:
   RunSpec defaults_; // bound to the options: holds the parsed values afterwards
@@ -39,6 +41,9 @@ private:
   CLI::Option* persistence_opt_ = nullptr;
   std::int64_t steps_per_collision_ = 0;
   CLI::Option *delta_opt_ = nullptr, *xs_opt_ = nullptr, *fn_opt_ = nullptr;
+  CLI::Option *n_opt_ = nullptr, *init_opt_ = nullptr;
+  std::string init_;
+  mutable std::string init_note_;
   std::vector<CLI::Option*> fire_only_, dem_only_;
 };
 

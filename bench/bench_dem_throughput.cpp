@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fmt/format.h>
 #include <numbers>
 #include <string>
@@ -87,6 +88,14 @@ void write_lammps(const std::string& prefix, const char* name, const DemSystem& 
   std::fclose(f);
 }
 
+// On a shared machine the wall clock also counts the time spent descheduled; the
+// thread's CPU time does not, and LAMMPS's "% CPU use" gives it the same measure.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -108,8 +117,8 @@ int main(int argc, char** argv) {
       {"delta0.1_xs0.5", composition_from_xs(0.1, 0.5, n)},
       {"mix50_50", composition_from_fn(1.0 / 1.4, 0.5, n)},
   };
-  std::printf("%-16s %6s %6s %8s %10s %8s %10s %14s\n", "case", "N_L", "N_S", "phi", "pairs/N", "Z",
-              "rebuilds", "Mparticle-st/s");
+  std::printf("%-16s %6s %6s %8s %10s %8s %10s %12s %14s\n", "case", "N_L", "N_S", "phi", "pairs/N",
+              "Z", "rebuilds", "Mp-st/s wall", "Mp-st/s CPU");
   double per_particle[3] = {0, 0, 0};
   int k = 0;
   for (const Case& c : cases) {
@@ -125,18 +134,20 @@ int main(int argc, char** argv) {
     const std::size_t builds0 = sys.neighbours().builds();
     const FixedBox box{sys.packing().box};
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     sys.advance(steps, box, [] { return false; });
+    const double cpu = cpu_seconds() - c0;
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double rate = static_cast<double>(n) * static_cast<double>(steps) / wall;
-    per_particle[k++] = rate;
-    std::printf("%-16s %6zu %6zu %8.4f %10.2f %8.3f %10zu %14.2f\n", c.name, c.composition.n_large,
-                c.composition.n_small, sys.phi(),
+    const double work = static_cast<double>(n) * static_cast<double>(steps);
+    per_particle[k++] = work / cpu;
+    std::printf("%-16s %6zu %6zu %8.4f %10.2f %8.3f %10zu %12.2f %14.2f\n", c.name,
+                c.composition.n_large, c.composition.n_small, sys.phi(),
                 static_cast<double>(sys.neighbours().pairs().size()) / static_cast<double>(n),
                 2.0 * static_cast<double>(sys.totals().contacts) / static_cast<double>(n),
-                sys.neighbours().builds() - builds0, rate / 1e6);
+                sys.neighbours().builds() - builds0, work / wall / 1e6, work / cpu / 1e6);
   }
-  std::printf("slowdown delta 0.1 vs 0.9 per particle-step: %.3f\n",
+  std::printf("slowdown delta 0.1 vs 0.9 per particle-step (CPU time): %.3f\n",
               per_particle[0] / per_particle[1]);
   return 0;
 }

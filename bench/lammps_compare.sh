@@ -25,7 +25,9 @@ trap 'rm -rf "$work"' EXIT
 echo "== bijam ($bench $n $steps)"
 "$bench" "$n" "$steps" --write-lammps "$work/cfg" | tee "$work/bijam.txt"
 
-printf "\n%-16s %14s %14s %8s %14s %14s\n" case "bijam Mp-st/s" "LAMMPS Mp-st/s" ratio \
+echo
+echo "rates in million particle-steps per CPU second"
+printf "%-16s %14s %14s %8s %14s %14s\n" case "bijam" "LAMMPS" ratio \
   "P_vir bijam" "P_vir LAMMPS"
 for case in delta0.9_xs0.5 delta0.1_xs0.5 mix50_50; do
   dt=$(awk '$1=="dt"{print $2}' "$work/cfg_$case.vars")
@@ -57,6 +59,11 @@ EOF
     exit 1
   }
   loop=$(awk '/^Loop time of/{print $4}' "$work/lmp_$case.txt")
+  # Wall time times the "% CPU use" LAMMPS reports: its CPU time, comparable with
+  # bijam's CPU-time rate on a machine shared with other work.
+  cpu_use=$(awk '/% CPU use/{for (i = 1; i <= NF; ++i) if ($i ~ /%$/) {sub("%", "", $i); print $i; exit}}' \
+    "$work/lmp_$case.txt")
+  loop=$(awk -v t="$loop" -v u="${cpu_use:-100}" 'BEGIN{print t * u / 100}')
   # The first thermo line (step 0) holds the virial pressure of the start.
   p_lmp=$(awk '/^ *Step/{getline; print $2; exit}' "$work/lmp_$case.txt")
   rate_lmp=$(awk -v t="$loop" -v n="$n" -v s="$steps" 'BEGIN{printf "%.3f", n*s/t/1e6}')

@@ -1,0 +1,92 @@
+#include "app/render_command.hpp"
+
+#include "app/export_command.hpp"
+#include "backbone/run_record.hpp"
+#include "compare/render.hpp"
+#include "packing/error.hpp"
+
+#include <fmt/format.h>
+#include <iostream>
+
+namespace bijam::app {
+
+namespace {
+
+std::string describe(const RunResult& run, const std::string& path) {
+  const Composition& c = run.composition;
+  return fmt::format("{}: {} {}, N = {} (N_L = {}, N_S = {}), delta = {:.4g}, X_S = {:.4g}", path,
+                     run.backend, run.contact, c.total(), c.n_large, c.n_small, c.delta, c.xs);
+}
+
+} // namespace
+
+RenderCommand::RenderCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "render", "Draw a stored state of a run (disks to scale, coloured by class as in the "
+                "paper's Fig. 3) or, with --fractions, its n_L and n_S against phi (Fig. S2), "
+                "with gnuplot; the data and the .gp script stay beside the picture to restyle.");
+  command_->add_option("run", input_, "the run's HDF5 file (bijam run -o)")->required();
+  state_opt_ =
+      command_->add_option("--state", state_, "the state to draw: J1 or J2")->capture_default_str();
+  command_->add_flag("--fractions", fractions_,
+                     "draw n_L and n_S against phi along the run's traces instead of a state");
+  normalisation_opt_ = command_->add_option(
+      "--normalisation", normalisation_,
+      "with --fractions: species (N_L^c / N_L, N_S^c / N_S) or all (over N, the paper's Fig. S2); "
+      "default: the one the run's n_S threshold used");
+  command_->add_option("--title", title_, "the picture's title (default: what the run is)");
+  command_
+      ->add_option("-o,--output", output_,
+                   "the PNG to write; NAME.dat and NAME.gp are written beside it")
+      ->required();
+  command_->footer("Exit status: 0 drawn; 2 bad input or gnuplot missing (one line on stderr, "
+                   "nothing written); 1 gnuplot failed (nothing left behind).");
+}
+
+int RenderCommand::execute() const {
+  if (fractions_ && state_opt_->count() > 0)
+    throw InputError("--state and --fractions both given: draw a state or the fractions");
+  if (!fractions_ && normalisation_opt_->count() > 0)
+    throw InputError("--normalisation applies to --fractions only");
+  if (normalisation_opt_->count() > 0 && normalisation_ != "all" && normalisation_ != "species")
+    throw InputError(
+        fmt::format("unknown --normalisation '{}': allowed are species, all", normalisation_));
+  const FigureFiles files = figure_files(output_);
+  if (find_gnuplot().empty())
+    throw InputError("gnuplot is not installed (not found on PATH); install it (Debian: apt-get "
+                     "install gnuplot-nox) to render pictures");
+  const RunResult run = read_run_file(input_);
+  for (const std::string& path : {files.picture, files.data, files.script})
+    check_output_writable(path);
+
+  Figure figure;
+  if (fractions_) {
+    bool of_all = false;
+    if (normalisation_opt_->count() > 0) {
+      of_all = normalisation_ == "all";
+    } else if (const ParameterValue* v = run.parameters.find("ns_normalisation");
+               v && std::holds_alternative<std::string>(*v)) {
+      of_all = std::get<std::string>(*v) == "all";
+    }
+    const std::string title =
+        title_.empty() ? describe(run, input_) + (of_all ? "\nbackbone fractions over N"
+                                                         : "\nbackbone fractions per species")
+                       : title_;
+    figure = fractions_figure(run, files, of_all, title);
+  } else {
+    const FullState& s = stored_state(run, state_, input_);
+    const bool j1 = state_ == "J1" || state_ == "j1";
+    const std::string title =
+        title_.empty() ? fmt::format("{}\nstate {} at phi = {:.5f}, n_L = {:.3f}, n_S = {:.3f}",
+                                     describe(run, input_), j1 ? "J1" : "J2", s.observables.phi,
+                                     s.observables.n_large, s.observables.n_small)
+                       : title_;
+    figure = state_figure(s, files, title);
+  }
+  render_figure(figure, files);
+  std::cout << fmt::format("wrote {} (data {}, gnuplot script {})\n", files.picture, files.data,
+                           files.script);
+  return 0;
+}
+
+} // namespace bijam::app

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace bijam::app {
+
+// `bijam render RUN.h5 [--state J1|J2 | --fractions] -o PICTURE.png`
+class RenderCommand {
+public:
+  explicit RenderCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  CLI::Option* state_opt_ = nullptr;
+  CLI::Option* normalisation_opt_ = nullptr;
+  std::string input_, state_ = "J1", output_, normalisation_, title_;
+  bool fractions_ = false;
+};
+
+} // namespace bijam::app

@@ -1,0 +1,461 @@
+#include "compare/render.hpp"
+
+#include "packing/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace bijam {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Colours of the paper's Fig. 3.
+constexpr const char* colour_backbone = "0x00c8e0"; // cyan, Z >= 4
+constexpr const char* colour_marginal = "0x2040c0"; // blue, Z = 3
+constexpr const char* colour_rattler = "0xd62728";  // red,  Z < 3
+
+std::string base_name(const std::string& path) {
+  return fs::path(path).filename().string();
+}
+
+// A gnuplot single-quoted string: no escapes inside but '' for one quote.
+std::string single_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s)
+    out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// A gnuplot double-quoted string, used where enhanced text or \n is wanted.
+std::string double_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    if (c == '"' || c == '\\')
+      out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A title as a comment line: its line breaks become "; ".
+std::string comment(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += c == '\n' ? std::string("; ") : std::string(1, c);
+  return out;
+}
+
+std::string number(double x) {
+  return fmt::format("{}", x);
+}
+
+// A number as a gnuplot constant: never an integer literal, as gnuplot divides
+// integers as integers (L = 8 would make L / 3 equal 2).
+std::string real(double x) {
+  std::string s = number(x);
+  if (s.find_first_of(".eEn") == std::string::npos)
+    s += ".0";
+  return s;
+}
+
+// The opening every script shares: where the picture goes (a variable, so bijam
+// can point it at a temporary name), and pngcairo where this gnuplot has it.
+std::string script_head(const FigureFiles& files, const std::string& what, int width, int height) {
+  return fmt::format("# {}\n"
+                     "# Written by bijam with its data in {}; restyle freely, then redraw with\n"
+                     "#   gnuplot {}\n"
+                     "# run in this folder.\n"
+                     "if (!exists(\"outfile\")) outfile = {}\n"
+                     "set encoding utf8\n"
+                     "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
+                     "  set terminal pngcairo size {},{} enhanced font \"sans,12\"\n"
+                     "}} else {{\n"
+                     "  set terminal png size {},{}\n"
+                     "}}\n"
+                     "set output outfile\n",
+                     comment(what), base_name(files.data), base_name(files.script),
+                     single_quoted(base_name(files.picture)), width, height, width, height);
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  const std::string tmp = fmt::format("{}.tmp-{}", path, static_cast<long>(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError(fmt::format("cannot write '{}'", path));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(fmt::format("cannot write '{}': {}", path, ec.message()));
+  }
+}
+
+struct Process {
+  int status = -1; // exit status, or -1 if it did not exit normally
+  std::string err;
+};
+
+// Runs exe with args in cwd, stdin and stdout on /dev/null, and collects stderr.
+Process run_process(const std::string& exe, const std::vector<std::string>& args,
+                    const std::string& cwd) {
+  int fds[2];
+  if (::pipe(fds) != 0)
+    throw std::runtime_error(fmt::format("cannot run {}: {}", exe, std::strerror(errno)));
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const auto& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error(fmt::format("cannot run {}: {}", exe, std::strerror(errno)));
+  }
+  if (pid == 0) {
+    // Only async-signal-safe calls between fork and exec.
+    const int null = ::open("/dev/null", O_RDWR);
+    if (null >= 0) {
+      ::dup2(null, 0);
+      ::dup2(null, 1);
+    }
+    ::dup2(fds[1], 2);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    if (::chdir(cwd.c_str()) != 0)
+      ::_exit(126);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  Process p;
+  std::array<char, 4096> buf;
+  ssize_t got;
+  while ((got = ::read(fds[0], buf.data(), buf.size())) != 0) {
+    if (got < 0) {
+      if (errno == EINTR)
+        continue;
+      break;
+    }
+    p.err.append(buf.data(), static_cast<std::size_t>(got));
+  }
+  ::close(fds[0]);
+  int raw = 0;
+  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
+  }
+  p.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return p;
+}
+
+std::string last_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' '))
+    s.pop_back();
+  const std::size_t nl = s.find_last_of('\n');
+  return nl == std::string::npos ? s : s.substr(nl + 1);
+}
+
+bool is_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in.gcount() == 8 && std::memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+} // namespace
+
+FigureFiles figure_files(const std::string& picture) {
+  const fs::path p(picture);
+  if (p.extension() != ".png" || p.stem().empty())
+    throw InputError(fmt::format("the picture '{}' must be a .png file name (its data and gnuplot "
+                                 "script are written beside it as .dat and .gp)",
+                                 picture));
+  FigureFiles f;
+  f.picture = picture;
+  f.data = fs::path(p).replace_extension(".dat").string();
+  f.script = fs::path(p).replace_extension(".gp").string();
+  return f;
+}
+
+Figure state_figure(const FullState& state, const FigureFiles& files, const std::string& title) {
+  const Packing& p = state.packing;
+  const std::size_t n = p.size();
+  if (state.cls.size() != n || state.z.size() != n)
+    throw InputError("the state holds no class and Z for every disk");
+  const double box = p.box;
+
+  Figure fig;
+  std::string& d = fig.data;
+  d += fmt::format("# {}\n", comment(title));
+  d += fmt::format("# box side L = {} (d_L = 1); a disk crossing an edge is repeated on the other "
+                   "side\n",
+                   number(box));
+  d += "# x y r class (0 rattler Z < 3, 1 marginal Z = 3, 2 backbone Z >= 4) Z disk\n";
+  std::size_t counts[3] = {0, 0, 0}, n_small = 0;
+  for (int block = 0; block < 2; ++block) {
+    const Species want = block == 0 ? Species::Large : Species::Small;
+    d += fmt::format("# block {}: {} disks\n", block, block == 0 ? "large" : "small");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.species[i] != want)
+        continue;
+      const int cls = static_cast<int>(state.cls[i]);
+      ++counts[std::clamp(cls, 0, 2)];
+      n_small += block;
+      const double r = p.radius[i];
+      const double x0 = p.pos[2 * i] - box * std::floor(p.pos[2 * i] / box);
+      const double y0 = p.pos[2 * i + 1] - box * std::floor(p.pos[2 * i + 1] / box);
+      for (int sx = -1; sx <= 1; ++sx)
+        for (int sy = -1; sy <= 1; ++sy) {
+          const double x = x0 + sx * box, y = y0 + sy * box;
+          if (x + r > 0.0 && x - r < box && y + r > 0.0 && y - r < box)
+            d += fmt::format("{} {} {} {} {} {}\n", number(x), number(y), number(r), cls,
+                             state.z[i], i + 1);
+        }
+    }
+    d += "\n\n";
+  }
+
+  std::string& s = fig.script;
+  s = script_head(files, title, 1000, 1100);
+  const std::string data = single_quoted(base_name(files.data));
+  s += fmt::format("L = {}\n", real(box));
+  // Gnuplot drops a circle whose centre lies outside the plotted range, so the
+  // range reaches a diameter beyond the box (every image drawn lies within it) and
+  // white masks over the margins, drawn after the disks, cut them at the box.
+  s += fmt::format("m = {}\n", real(2.0 * *std::max_element(p.radius.begin(), p.radius.end())));
+  s += fmt::format("backbone = {}; marginal = {}; rattler = {}\n", colour_backbone, colour_marginal,
+                   colour_rattler);
+  s += "colour(c) = c == 2 ? backbone : (c == 1 ? marginal : rattler)\n";
+  s += "outline = 0x202020\n";
+  s += "mx(i) = i == 0 ? -m / 2 : (i == 1 ? L + m / 2 : L / 2)\n"
+       "my(i) = i < 2 ? L / 2 : (i == 2 ? -m / 2 : L + m / 2)\n"
+       "mw(i) = i < 2 ? m / 2 : L / 2 + m\n"
+       "mh(i) = i < 2 ? L / 2 + m : m / 2\n";
+  s += fmt::format("set title {} noenhanced\n", double_quoted(title));
+  s += "set size ratio -1\n"
+       "set xrange [-m:L + m]\nset yrange [-m:L + m]\n"
+       "unset border\n"
+       "set object 1 rect from 0, 0 to L, L front fs empty border lc rgb 'black' lw 1.5\n"
+       "set tics out front\n"
+       "set xtics axis nomirror 0, 1, L\nset ytics axis nomirror 0, 1, L\n"
+       // In the margin, in front of the masks that would hide an axis label.
+       "set label \"x / d_L\" at L / 2, -0.7 * m center front\n"
+       "set label \"y / d_L\" at -0.7 * m, L / 2 center rotate by 90 front\n"
+       "set key outside below center horizontal maxrows 3 spacing 1.5\n";
+  s += fmt::format("plot {} index 0 using 1:2:3:(colour($4)) with circles lc rgb variable "
+                   "lw 1.2 fs solid 1.0 border lc rgb outline notitle, \\\n",
+                   data);
+  if (n_small > 0)
+    s += fmt::format("     {} index 1 using 1:2:3:(colour($4)) with circles lc rgb variable "
+                     "fs solid 1.0 noborder notitle, \\\n",
+                     data);
+  s += "     [i=0:3:1] '+' using (mx(i)):(my(i)):(mw(i)):(mh(i)) with boxxyerror fs solid 1.0 "
+       "noborder lc rgb 'white' notitle, \\\n";
+  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb backbone title \"Z ≥ 4 backbone ({})\", "
+                   "\\\n",
+                   counts[2]);
+  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb marginal title \"Z = 3 marginal ({})\", "
+                   "\\\n",
+                   counts[1]);
+  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb rattler title \"Z < 3 rattler ({})\", "
+                   "\\\n",
+                   counts[0]);
+  s += fmt::format("     NaN with points pt 6 ps 3.5 lw 2 lc rgb outline title \"large ({}): "
+                   "dark outline\"",
+                   n - n_small);
+  if (n_small > 0)
+    s += fmt::format(", \\\n     NaN with points pt 7 ps 2 lc rgb 0x909090 title \"small ({}): "
+                     "no outline\"",
+                     n_small);
+  s += "\n";
+  return fig;
+}
+
+Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_all,
+                        const std::string& title) {
+  Figure fig;
+  std::string& d = fig.data;
+  d += fmt::format("# {}\n", comment(title));
+  d += "# one block per branch, in phi order; n_L = N_L^c / N_L, n_S = N_S^c / N_S,\n"
+       "# n_L_of_all = N_L^c / N, n_S_of_all = N_S^c / N\n";
+  struct Block {
+    std::string branch;
+    int index;
+    std::size_t states;
+  };
+  std::vector<Block> blocks;
+  for (const Trace& t : run.traces) {
+    if (t.states.empty())
+      continue;
+    std::vector<const StateObservables*> states;
+    for (const StateObservables& st : t.states)
+      states.push_back(&st);
+    // Bisections append their states after the branch's regular steps.
+    std::stable_sort(states.begin(), states.end(),
+                     [](const auto* a, const auto* b) { return a->phi < b->phi; });
+    d += fmt::format("# block {}: {}\n# phi n_L n_S n_L_of_all n_S_of_all pressure "
+                     "energy_per_particle z_mean\n",
+                     blocks.size(), t.branch);
+    for (const StateObservables* st : states)
+      d += fmt::format("{} {} {} {} {} {} {} {}\n", number(st->phi), number(st->n_large),
+                       number(st->n_small), number(st->n_large_of_all), number(st->n_small_of_all),
+                       number(st->pressure), number(st->energy_per_particle), number(st->z_mean));
+    d += "\n\n";
+    blocks.push_back({t.branch, static_cast<int>(blocks.size()), states.size()});
+  }
+  if (blocks.empty())
+    throw InputError("the run holds no trace states to draw");
+
+  std::string& s = fig.script;
+  s = script_head(files, title, 1000, 700);
+  s += fmt::format("set title {} noenhanced\n", double_quoted(title));
+  s += fmt::format("# columns: 2, 3 per species; 4, 5 over all N\n"
+                   "cL = {}; cS = {}\n",
+                   of_all ? 4 : 2, of_all ? 5 : 3);
+  s += "set xlabel \"φ\"\n";
+  s += of_all ? "set ylabel \"fraction in the backbone (Z ≥ 4), over N\"\n"
+              : "set ylabel \"fraction of each species in the backbone (Z ≥ 4)\"\n";
+  s += "set autoscale xfix\nset yrange [-0.02:1.02]\nset key left top box opaque\nset grid\n";
+  const Transitions& tr = run.transitions;
+  if (tr.count > 0) {
+    s += fmt::format("phiJ1 = {}\n", real(tr.phi_j1));
+    s += "set arrow from phiJ1, graph 0 to phiJ1, graph 1 nohead dt 2 lw 1.5 lc rgb 'black'\n"
+         "set label \"φ_{J1}\" at phiJ1, graph 1.03 center\n";
+  }
+  if (tr.phi_j2) {
+    s += fmt::format("phiJ2 = {}\n", real(*tr.phi_j2));
+    s += "set arrow from phiJ2, graph 0 to phiJ2, graph 1 nohead dt 2 lw 1.5 lc rgb 'gray30'\n"
+         "set label \"φ_{J2}\" at phiJ2, graph 1.03 center\n";
+  }
+  // The threshold is a line on this plot only for the normalisation it applies to.
+  const ParameterValue* ns = run.parameters.find("ns_threshold");
+  const ParameterValue* norm = run.parameters.find("ns_normalisation");
+  if (ns && norm && std::holds_alternative<double>(*ns) &&
+      std::holds_alternative<std::string>(*norm) &&
+      (std::get<std::string>(*norm) == "all") == of_all) {
+    s += fmt::format("nSstar = {}\n", real(std::get<double>(*ns)));
+    s += "set arrow from graph 0, first nSstar to graph 1, first nSstar nohead dt 3 lc rgb "
+         "'gray50'\n"
+         "set label \"n_S^* = \" . sprintf(\"%g\", nSstar) at graph 0.01, first nSstar left offset "
+         "0, 0.7\n";
+  }
+  const std::string data = single_quoted(base_name(files.data));
+  std::vector<std::string> clauses;
+  for (const Block& b : blocks) {
+    const bool main = b.branch == "decompression";
+    // A dynamic trace samples hundreds of states: points would bury its line.
+    const bool points = b.states <= 150;
+    const std::string style = std::string(points ? "linespoints " : "lines ") +
+                              (main ? "lw 2.5" : "lw 1 dt 4") +
+                              (points ? (main ? " pt 7 ps 0.9" : " pt 6 ps 0.7") : "");
+    clauses.push_back(fmt::format("{} index {} using 1:cL with {} lc rgb '#1f4e9c' "
+                                  "title \"n_L, {}\"",
+                                  clauses.empty() ? data : "''", b.index, style, b.branch));
+    clauses.push_back(fmt::format("'' index {} using 1:cS with {} lc rgb '#e07020' "
+                                  "title \"n_S, {}\"",
+                                  b.index, style, b.branch));
+  }
+  s += "plot ";
+  for (std::size_t k = 0; k < clauses.size(); ++k)
+    s += (k ? ", \\\n     " : "") + clauses[k];
+  s += "\n";
+  return fig;
+}
+
+std::string find_gnuplot() {
+  const char* path = std::getenv("PATH");
+  if (!path)
+    return {};
+  const std::string dirs(path);
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    std::size_t colon = dirs.find(':', start);
+    if (colon == std::string::npos)
+      colon = dirs.size();
+    const std::string dir = dirs.substr(start, colon - start);
+    const std::string exe = (dir.empty() ? std::string(".") : dir) + "/gnuplot";
+    struct stat st {};
+    if (::stat(exe.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(exe.c_str(), X_OK) == 0)
+      return exe;
+    start = colon + 1;
+  }
+  return {};
+}
+
+void render_figure(const Figure& figure, const FigureFiles& files) {
+  std::string gnuplot = find_gnuplot();
+  if (gnuplot.empty())
+    throw InputError("gnuplot is not installed (not found on PATH); install it (Debian: apt-get "
+                     "install gnuplot-nox) to render pictures");
+  gnuplot = fs::absolute(gnuplot).string();
+  fs::path folder = fs::path(files.picture).parent_path();
+  if (folder.empty())
+    folder = ".";
+  const std::string tmp_picture =
+      fmt::format("{}.tmp-{}", base_name(files.picture), static_cast<long>(::getpid()));
+  const fs::path tmp_path = folder / tmp_picture;
+  auto remove_all = [&] {
+    std::error_code ec;
+    for (const fs::path& f : {fs::path(files.data), fs::path(files.script), tmp_path})
+      fs::remove(f, ec);
+  };
+
+  write_text_file(files.data, figure.data);
+  try {
+    write_text_file(files.script, figure.script);
+  } catch (...) {
+    remove_all();
+    throw;
+  }
+  Process p;
+  try {
+    p = run_process(gnuplot,
+                    {"-e", "outfile = " + single_quoted(tmp_picture), base_name(files.script)},
+                    folder.string());
+  } catch (...) {
+    remove_all();
+    throw;
+  }
+  std::error_code ec;
+  if (p.status != 0) {
+    remove_all();
+    const std::string why = last_line(p.err);
+    throw std::runtime_error(fmt::format("gnuplot failed (exit status {}) drawing {}{}{}", p.status,
+                                         files.picture, why.empty() ? "" : ": ", why));
+  }
+  if (!fs::is_regular_file(tmp_path, ec) || fs::file_size(tmp_path, ec) == 0 || !is_png(tmp_path)) {
+    remove_all();
+    throw std::runtime_error(fmt::format("gnuplot exited 0 but left no PNG for {}", files.picture));
+  }
+  fs::rename(tmp_path, files.picture, ec);
+  if (ec) {
+    remove_all();
+    throw InputError(fmt::format("cannot write '{}': {}", files.picture, ec.message()));
+  }
+}
+
+} // namespace bijam
