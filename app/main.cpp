@@ -1,3 +1,4 @@
+#include "app/diagram_command.hpp"
 #include "app/export_command.hpp"
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   bijam::app::SweepCommand sweep(app);
   bijam::app::MergeCommand merge(app);
   bijam::app::TableCommand table(app);
+  bijam::app::DiagramCommand diagram(app);
   bijam::app::ExportCommand export_command(app);
   bijam::app::RenderCommand render(app);
 
@@ -76,6 +78,8 @@ int main(int argc, char** argv) {
       return merge.execute();
     if (table.command()->parsed())
       return table.execute();
+    if (diagram.command()->parsed())
+      return diagram.execute();
     if (export_command.command()->parsed())
       return export_command.execute();
     if (render.command()->parsed())

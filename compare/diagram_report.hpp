@@ -1,0 +1,48 @@
+#pragma once
+
+#include "compare/diagram_features.hpp"
+#include "sweeps/sweep_file.hpp"
+#include "sweeps/table_average.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bijam {
+
+// What the diagram is drawn from: a sweep file, already read and averaged over
+// realisations (the caller reads it, so this layer needs nothing but plain data).
+struct DiagramInput {
+  std::string source;        // the sweep file's path, as given
+  SweepHeader header;        // grid text, hash, backend, shard
+  std::string sweep_version; // the bijam version that wrote the sweep
+  CompositionAxis axis = CompositionAxis::Xs;
+  std::size_t rows = 0; // runs in the table, failed ones included
+  std::vector<PointAverage> points;
+};
+
+struct DiagramOptions {
+  std::string output;              // the report's folder
+  std::optional<double> phi_mono;  // Furnas' phi_J of one species; from the data if absent
+  std::string gnuplot = "gnuplot"; // the program that renders the figures
+  std::size_t resolution = 201;    // lattice points per axis of the interpolated surface
+};
+
+// The figures and the numbers, for the caller to tell the user.
+struct DiagramSummary {
+  std::string folder;
+  std::vector<std::string> figures; // PNG file names inside the folder
+  std::string interpolation;        // "bicubic" or "bilinear"
+  EmergingPoint emerging;
+  std::vector<std::string> lines; // one-line findings for the terminal
+};
+
+// Writes OUTPUT/ with report.md, the data files (.dat), the gnuplot scripts (.gp) and
+// the PNGs they render. Everything is built in a hidden sibling folder and renamed into
+// place only when every figure rendered, so a failure leaves no report (and an earlier
+// report at OUTPUT intact). OUTPUT may be a previous diagram report, which is replaced,
+// or absent; anything else there is refused. Throws InputError for a grid a diagram
+// cannot be drawn from, a --phi-mono outside (0, 1), or gnuplot missing or failing.
+DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOptions& options);
+
+} // namespace bijam
