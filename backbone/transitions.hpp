@@ -22,7 +22,10 @@ struct LocatorOptions {
   // per-species N_S^c / N_S is the alternative.
   bool ns_of_all = true;
   // phi_J2 must lie at least this far above phi_J1 to count as a second transition.
-  double min_gap = 1e-3;
+  // "Clearly above": five times the seed-to-seed spread of phi_J1 at N = 1000, so
+  // the gradual rise of n_S through n_S* just above a single transition is not
+  // taken for a second one (it crosses 2-3e-3 above phi_J1 in the 50:50 mixture).
+  double min_gap = 5e-3;
   // A branch counts as unjammed only after this many consecutive unjammed states,
   // so one noisy sample does not end it (1 is exact for minimised traces).
   std::size_t persistence = 1;
