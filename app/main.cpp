@@ -88,9 +88,8 @@ int main(int argc, char** argv) {
   } catch (const bijam::InputError& e) {
     return fail(2, e.what());
   } catch (const bijam::DemInstability& e) {
-    return fail(1, fmt::format("the DEM integration went unstable in {} at phi = {:.6f}: {}; "
-                               "a larger --dt-factor or a lower --rate may help",
-                               e.stage(), e.phi(), e.what()));
+    // The message already names the stage and phi.
+    return fail(1, fmt::format("{}; a larger --dt-factor or a lower --rate may help", e.what()));
   } catch (const std::exception& e) {
     return fail(1, std::string("error: ") + e.what());
   }
