@@ -9,7 +9,7 @@ namespace bijam {
 
 namespace {
 
-void classify(ContactNetwork &net, std::size_t n, BackboneRule rule) {
+void classify(ContactNetwork& net, std::size_t n, BackboneRule rule) {
   net.cls.assign(n, ParticleClass::Rattler);
   if (rule == BackboneRule::Pruned) {
     net.in_backbone = prune_below(net.i, net.j, n, 3);
@@ -30,13 +30,13 @@ void classify(ContactNetwork &net, std::size_t n, BackboneRule rule) {
 }
 
 template <class Law>
-ContactNetwork build_network(const Packing &p, const NeighbourList &list, const Law &law,
-                             const NetworkOptions &opt, ForceSummary &all) {
+ContactNetwork build_network(const Packing& p, const NeighbourList& list, const Law& law,
+                             const NetworkOptions& opt, ForceSummary& all) {
   const std::size_t n = p.size();
   ContactNetwork net;
   net.z.assign(n, 0);
   all = ForceSummary{};
-  for_each_contact(p, list, [&](const Contact &c) {
+  for_each_contact(p, list, [&](const Contact& c) {
     const PairTerms t = law.pair(c.alpha, c.reff);
     all.energy += t.energy;
     all.virial += t.force * c.distance;
@@ -58,19 +58,19 @@ ContactNetwork build_network(const Packing &p, const NeighbourList &list, const 
 
 } // namespace
 
-ContactNetwork contact_network(const Packing &p, const NeighbourList &list, const ContactLaw &law,
-                               const NetworkOptions &opt, ForceSummary &all_pairs) {
-  return std::visit([&](const auto &l) { return build_network(p, list, l, opt, all_pairs); }, law);
+ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                               const NetworkOptions& opt, ForceSummary& all_pairs) {
+  return std::visit([&](const auto& l) { return build_network(p, list, l, opt, all_pairs); }, law);
 }
 
-ContactNetwork contact_network(const Packing &p, const NeighbourList &list, const ContactLaw &law,
-                               const NetworkOptions &opt) {
+ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                               const NetworkOptions& opt) {
   ForceSummary unused;
   return contact_network(p, list, law, opt, unused);
 }
 
-std::vector<bool> prune_below(const std::vector<std::uint32_t> &i,
-                              const std::vector<std::uint32_t> &j, std::size_t n, int k) {
+std::vector<bool> prune_below(const std::vector<std::uint32_t>& i,
+                              const std::vector<std::uint32_t>& j, std::size_t n, int k) {
   if (i.size() != j.size())
     throw std::invalid_argument("prune_below: contact lists of different lengths");
   std::vector<bool> alive(n, true);

@@ -28,15 +28,15 @@ struct NetworkOptions {
 };
 
 struct ContactNetwork {
-  std::vector<std::uint32_t> i, j;      // contacts
-  std::vector<double> overlap;          // alpha of each contact
-  std::vector<double> force;            // |F| of each contact
-  std::vector<int> z;                   // per-disk coordination over all contacts
+  std::vector<std::uint32_t> i, j; // contacts
+  std::vector<double> overlap;     // alpha of each contact
+  std::vector<double> force;       // |F| of each contact
+  std::vector<int> z;              // per-disk coordination over all contacts
   // Per-disk class under the rule. Paper: from z. Pruned: survivors of the
   // pruning are Backbone and removed disks Rattler (a k-core has no marginal
   // layer), so cls == Backbone exactly when in_backbone under either rule.
   std::vector<ParticleClass> cls;
-  std::vector<bool> in_backbone;        // per-disk backbone membership under the rule
+  std::vector<bool> in_backbone; // per-disk backbone membership under the rule
 };
 
 ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,

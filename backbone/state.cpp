@@ -15,8 +15,8 @@ double ratio(double num, std::size_t den) {
 }
 
 // Everything but the elastic totals, which the two entry points obtain differently.
-StateObservables network_observables(const Packing &p, const ContactNetwork &net,
-                                     const ForceSummary &elastic, double kinetic_energy) {
+StateObservables network_observables(const Packing& p, const ContactNetwork& net,
+                                     const ForceSummary& elastic, double kinetic_energy) {
   const std::size_t n = p.size();
   StateObservables s;
   s.phi = p.phi();
@@ -63,7 +63,7 @@ StateObservables network_observables(const Packing &p, const ContactNetwork &net
 }
 
 template <class Law>
-ForceSummary network_totals(const Packing &p, const ContactNetwork &net, const Law &law) {
+ForceSummary network_totals(const Packing& p, const ContactNetwork& net, const Law& law) {
   ForceSummary t;
   for (std::size_t c = 0; c < net.i.size(); ++c) {
     const double ri = p.radius[net.i[c]];
@@ -80,21 +80,21 @@ ForceSummary network_totals(const Packing &p, const ContactNetwork &net, const L
 
 } // namespace
 
-StateObservables observe_network(const Packing &p, const ContactNetwork &net, const ContactLaw &law,
+StateObservables observe_network(const Packing& p, const ContactNetwork& net, const ContactLaw& law,
                                  double kinetic_energy) {
-  const ForceSummary t = std::visit([&](const auto &l) { return network_totals(p, net, l); }, law);
+  const ForceSummary t = std::visit([&](const auto& l) { return network_totals(p, net, l); }, law);
   return network_observables(p, net, t, kinetic_energy);
 }
 
-StateObservables observe_state(const Packing &p, const NeighbourList &list, const ContactLaw &law,
-                               const NetworkOptions &opt, double kinetic_energy) {
+StateObservables observe_state(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                               const NetworkOptions& opt, double kinetic_energy) {
   ForceSummary all;
   const ContactNetwork net = contact_network(p, list, law, opt, all);
   return network_observables(p, net, all, kinetic_energy);
 }
 
-FullState capture_state(const Packing &p, const NeighbourList &list, const ContactLaw &law,
-                        const NetworkOptions &opt, double kinetic_energy) {
+FullState capture_state(const Packing& p, const NeighbourList& list, const ContactLaw& law,
+                        const NetworkOptions& opt, double kinetic_energy) {
   ForceSummary all;
   ContactNetwork net = contact_network(p, list, law, opt, all);
   FullState f;

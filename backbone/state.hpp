@@ -16,17 +16,17 @@ struct StateObservables {
   double pressure = 0.0;            // virial, elastic part
   double energy_per_particle = 0.0; // elastic
   double kinetic_per_particle = 0.0;
-  double z_mean = 0.0;              // over all disks, contacts above the floor
-  double z_backbone = 0.0;          // 2 x contacts between backbone disks / their number
-  double n_large = 0.0;             // N_L^c / N_L
-  double n_small = 0.0;             // N_S^c / N_S (0 if N_S = 0)
-  double n_large_of_all = 0.0;      // N_L^c / N (the paper's normalisation)
-  double n_small_of_all = 0.0;      // N_S^c / N
-  double mean_overlap = 0.0;        // sum alpha / (d_L N_c) over the network's contacts
-  double max_overlap = 0.0;         // over the network's contacts
-  double rattler_fraction = 0.0;    // disks of class Rattler / N
-  std::size_t contacts = 0;         // N_c, contacts above the floor
-  bool converged = true;            // the minimiser (or integrator) reached its criterion
+  double z_mean = 0.0;           // over all disks, contacts above the floor
+  double z_backbone = 0.0;       // 2 x contacts between backbone disks / their number
+  double n_large = 0.0;          // N_L^c / N_L
+  double n_small = 0.0;          // N_S^c / N_S (0 if N_S = 0)
+  double n_large_of_all = 0.0;   // N_L^c / N (the paper's normalisation)
+  double n_small_of_all = 0.0;   // N_S^c / N
+  double mean_overlap = 0.0;     // sum alpha / (d_L N_c) over the network's contacts
+  double max_overlap = 0.0;      // over the network's contacts
+  double rattler_fraction = 0.0; // disks of class Rattler / N
+  std::size_t contacts = 0;      // N_c, contacts above the floor
+  bool converged = true;         // the minimiser (or integrator) reached its criterion
 };
 
 // Pressure and energy from every overlapping pair, the network observables from
@@ -35,8 +35,8 @@ StateObservables observe_state(const Packing& p, const NeighbourList& list, cons
                                const NetworkOptions& opt, double kinetic_energy = 0.0);
 // From a network already built: pressure and energy then sum only its contacts,
 // leaving out the pairs below the floor that observe_state counts.
-StateObservables observe_network(const Packing& p, const ContactNetwork& net,
-                                 const ContactLaw& law, double kinetic_energy);
+StateObservables observe_network(const Packing& p, const ContactNetwork& net, const ContactLaw& law,
+                                 double kinetic_energy);
 
 // A state kept in full: what is stored at each transition.
 struct FullState {

@@ -7,7 +7,7 @@
 
 namespace bijam {
 
-bool is_rigid(const StateObservables &s, const LocatorOptions &opt) {
+bool is_rigid(const StateObservables& s, const LocatorOptions& opt) {
   // Comparisons written so that a NaN observable reads as not rigid.
   switch (opt.criterion) {
   case RigidityCriterion::Energy:
@@ -18,7 +18,7 @@ bool is_rigid(const StateObservables &s, const LocatorOptions &opt) {
   return false;
 }
 
-double small_fraction_for_threshold(const StateObservables &s, const LocatorOptions &opt) {
+double small_fraction_for_threshold(const StateObservables& s, const LocatorOptions& opt) {
   return opt.ns_of_all ? s.n_small_of_all : s.n_small;
 }
 
@@ -29,8 +29,8 @@ namespace {
 // of the trace counts too, since nothing below it could contradict it.
 // Returns order.size() if there is none.
 template <class Holds>
-std::size_t first_persistent_failure(const std::vector<std::size_t> &order, std::size_t persistence,
-                                     Holds &&holds) {
+std::size_t first_persistent_failure(const std::vector<std::size_t>& order, std::size_t persistence,
+                                     Holds&& holds) {
   std::size_t run = 0;
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (holds(order[k])) {
@@ -45,8 +45,8 @@ std::size_t first_persistent_failure(const std::vector<std::size_t> &order, std:
 
 } // namespace
 
-Transitions locate_transitions(const Trace &trace, const LocatorOptions &opt) {
-  const auto &states = trace.states;
+Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt) {
+  const auto& states = trace.states;
   Transitions t;
 
   // States without a packing fraction cannot be placed on the branch.
@@ -73,7 +73,9 @@ Transitions locate_transitions(const Trace &trace, const LocatorOptions &opt) {
   t.phi_j1 = states[j1].phi;
 
   // NaN reads as "not reached", so a broken sample cannot make the small disks join.
-  const auto ns_reached = [&](std::size_t k) { return small_fraction_for_threshold(states[k], opt) >= opt.ns_threshold; };
+  const auto ns_reached = [&](std::size_t k) {
+    return small_fraction_for_threshold(states[k], opt) >= opt.ns_threshold;
+  };
   const std::size_t end_ns = first_persistent_failure(order, persistence, ns_reached);
   // n_S below n_S* at the top of the branch (always so without small disks), or
   // never falling below it: either way there is no separate joining of the small disks.

@@ -26,8 +26,8 @@ void check_common(double delta, std::size_t n) {
     throw InputError(fmt::format("N = {} is too small: N must be at least 2", n));
 }
 
-Composition from_small_count(double delta, double xs_requested, std::size_t n_small,
-                             std::size_t n, bool both_species_wanted) {
+Composition from_small_count(double delta, double xs_requested, std::size_t n_small, std::size_t n,
+                             bool both_species_wanted) {
   Composition c;
   c.delta = delta;
   c.n_small = n_small;

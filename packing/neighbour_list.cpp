@@ -73,8 +73,10 @@ void NeighbourList::build(const Packing& p) {
       cell_start_[base + c + 1] += cell_start_[base + c];
     // The members of group s fill a contiguous stretch of cell_members_.
     std::vector<std::uint32_t> fill(cell_start_.begin() + static_cast<std::ptrdiff_t>(base),
-                                    cell_start_.begin() + static_cast<std::ptrdiff_t>(base + ncell));
-    const std::uint32_t member_base = s == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
+                                    cell_start_.begin() +
+                                        static_cast<std::ptrdiff_t>(base + ncell));
+    const std::uint32_t member_base =
+        s == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
     for (std::uint32_t i : g.members)
       cell_members_[member_base + fill[cell_of_[i]]++] = i;
   }
@@ -96,7 +98,8 @@ void NeighbourList::build(const Packing& p) {
       if (!searches || ga.members.empty() || gb.members.empty())
         continue;
       const bool same = a == b;
-      const std::uint32_t member_base = a == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
+      const std::uint32_t member_base =
+          a == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
       for (std::uint32_t i : gb.members) {
         if (ga.cells == 0) {
           for (std::uint32_t j : ga.members)

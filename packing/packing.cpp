@@ -12,9 +12,13 @@ double Packing::disk_area() const {
   return std::numbers::pi * a;
 }
 
-double Packing::phi() const { return disk_area() / (box * box); }
+double Packing::phi() const {
+  return disk_area() / (box * box);
+}
 
-double box_for_phi(double disk_area, double phi) { return std::sqrt(disk_area / phi); }
+double box_for_phi(double disk_area, double phi) {
+  return std::sqrt(disk_area / phi);
+}
 
 void Packing::set_phi(double phi) {
   const double new_box = box_for_phi(disk_area(), phi);

@@ -17,21 +17,21 @@ namespace {
 
 constexpr double r_large = 0.5;
 
-void add_disk(Packing &p, double x, double y, double r, Species s) {
+void add_disk(Packing& p, double x, double y, double r, Species s) {
   p.pos.push_back(x);
   p.pos.push_back(y);
   p.radius.push_back(r);
   p.species.push_back(s);
 }
 
-ContactNetwork network_of(const Packing &p, const NetworkOptions &opt = {},
-                          const ContactLaw &law = Harmonic{}) {
+ContactNetwork network_of(const Packing& p, const NetworkOptions& opt = {},
+                          const ContactLaw& law = Harmonic{}) {
   NeighbourList list(0.1);
   list.build(p);
   return contact_network(p, list, law, opt);
 }
 
-StateObservables observe(const Packing &p, const ContactLaw &law, const NetworkOptions &opt = {},
+StateObservables observe(const Packing& p, const ContactLaw& law, const NetworkOptions& opt = {},
                          double kinetic = 0.0) {
   NeighbourList list(0.1);
   list.build(p);
@@ -109,7 +109,7 @@ TEST_CASE("a triangular patch of touching disks has the lattice's packing fracti
     }
 
   // Touching is not a contact until the disks overlap, so squeeze by 1e-9.
-  for (double &x : p.pos)
+  for (double& x : p.pos)
     x = 5.0 + (x - 5.0) * (1.0 - 1e-9);
   const ContactNetwork net = network_of(p);
   for (int j = 0; j < m; ++j)

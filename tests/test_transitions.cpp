@@ -34,7 +34,7 @@ struct Profile {
   double ns_high = 0.9;    // n_S above phi_c2
 };
 
-StateObservables sample(double phi, const Profile &pr) {
+StateObservables sample(double phi, const Profile& pr) {
   StateObservables s;
   s.phi = phi;
   const bool jammed = phi > pr.phi_c1;
@@ -46,7 +46,7 @@ StateObservables sample(double phi, const Profile &pr) {
   return s;
 }
 
-Trace decompression(const Profile &pr) {
+Trace decompression(const Profile& pr) {
   Trace t{"decompression", {}};
   for (int k = grid - 1; k >= 0; --k)
     t.states.push_back(sample(grid_phi(k), pr));
@@ -154,12 +154,12 @@ TEST_CASE("noise: persistence rides over isolated spikes, dips and n_S outliers"
   Trace t = decompression(pr);
   // n_S scattered by up to 0.25 on each side of n_S* = 0.6, never across it...
   Rng rng(2024);
-  for (auto &s : t.states)
+  for (auto& s : t.states)
     if (s.n_small > 0.0)
       s.n_small = s.phi > pr.phi_c2 ? rng.uniform(0.62, 0.9) : rng.uniform(0.1, 0.58);
   // ...except for single outliers on each side, and single-state pressure
   // spikes in the unjammed part and a dip to zero in the jammed part.
-  auto at = [&](double phi) -> StateObservables & { return t.states[index_of(grid_above(phi))]; };
+  auto at = [&](double phi) -> StateObservables& { return t.states[index_of(grid_above(phi))]; };
   at(0.87005).n_small = 0.3;
   at(0.83505).n_small = 0.7;
   at(0.81005).pressure = 0.5;
@@ -202,7 +202,7 @@ TEST_CASE("the order of the states does not matter", "[transitions]") {
 
   // A compression branch, listed from low to high phi, reads the same.
   std::sort(t.states.begin(), t.states.end(),
-            [](const StateObservables &a, const StateObservables &b) { return a.phi < b.phi; });
+            [](const StateObservables& a, const StateObservables& b) { return a.phi < b.phi; });
   const Transitions ascending = locate_transitions(t, per_species());
   CHECK(ascending.phi_j1 == sorted.phi_j1);
   CHECK(ascending.index_j1 == static_cast<std::size_t>(grid_above(pr.phi_c1)));
