@@ -5,31 +5,17 @@
 #include "fire/fire_backend.hpp"
 #include "packing/composition.hpp"
 
+#include "tests/mixture_support.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
 using namespace bijam;
+using bijam::test::mean;
 
-namespace {
-
-RunRequest mixture(std::size_t n, std::uint64_t seed, const char* contact) {
-  RunRequest r;
-  r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
-  r.seed = seed;
-  r.contact = contact;
-  return r;
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v)
-    s += x;
-  return s / static_cast<double>(v.size());
-}
-
-} // namespace
+namespace {} // namespace
 
 TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes, overdamped DEM "
           "within 0.002 of FIRE at the slowest rate",
@@ -38,7 +24,7 @@ TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes, overdampe
   std::ostringstream table;
   table << "seed  FIRE     | rate: overdamped / paper (DEM - FIRE)\n";
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const RunRequest r = mixture(1000, seed, "harmonic");
+    const RunRequest r = test::mixture_50_50(1000, seed, "harmonic");
     const RunResult f = run_fire(r, {});
     REQUIRE(f.transitions.count == 1);
     table << seed << "  " << f.transitions.phi_j1 << " |";
@@ -71,7 +57,7 @@ TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002
   const DemSettings defaults;
   std::vector<double> at_default, at_half;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const RunRequest r = mixture(1000, seed, "hertz");
+    const RunRequest r = test::mixture_50_50(1000, seed, "hertz");
     const RunResult a = run_dem(r, defaults);
     CHECK(a.wall_seconds < 300.0);
     DemSettings half = defaults;

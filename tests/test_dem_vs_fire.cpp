@@ -2,29 +2,27 @@
 #include "fire/fire_backend.hpp"
 #include "packing/composition.hpp"
 
+#include "tests/mixture_support.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <vector>
 
 using namespace bijam;
+using bijam::test::mean;
 
 namespace {
-
-RunRequest mixture(std::size_t n, std::uint64_t seed, const char* contact) {
-  RunRequest r;
-  r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
-  r.seed = seed;
-  r.contact = contact;
-  return r;
-}
 
 // FIRE's result for a seed, computed once for all the test cases of this file.
 const RunResult& fire_result(std::size_t n, std::uint64_t seed) {
   static std::map<std::pair<std::size_t, std::uint64_t>, RunResult> cache;
   auto it = cache.find({n, seed});
   if (it == cache.end())
-    it = cache.emplace(std::make_pair(n, seed), run_fire(mixture(n, seed, "harmonic"), {})).first;
+    it = cache
+             .emplace(std::make_pair(n, seed),
+                      run_fire(test::mixture_50_50(n, seed, "harmonic"), {}))
+             .first;
   return it->second;
 }
 
@@ -32,14 +30,7 @@ RunResult dem_result(std::size_t n, std::uint64_t seed, DampingRegime regime, do
   DemSettings s;
   s.damping = regime;
   s.rate = rate;
-  return run_dem(mixture(n, seed, "harmonic"), s);
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v)
-    s += x;
-  return s / static_cast<double>(v.size());
+  return run_dem(test::mixture_50_50(n, seed, "harmonic"), s);
 }
 
 // The rate of the default (not validation) comparison: slow enough that the mean

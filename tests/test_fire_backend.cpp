@@ -1,27 +1,19 @@
 #include "fire/fire_backend.hpp"
 #include "packing/composition.hpp"
 
+#include "tests/mixture_support.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
 using namespace bijam;
+using bijam::test::mean;
 
 namespace {
 
 RunRequest mixture_50_50(std::size_t n, std::uint64_t seed) {
-  RunRequest r;
-  r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
-  r.seed = seed;
-  r.contact = "harmonic";
-  return r;
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v)
-    s += x;
-  return s / static_cast<double>(v.size());
+  return test::mixture_50_50(n, seed, "harmonic");
 }
 
 } // namespace
