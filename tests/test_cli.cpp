@@ -1,6 +1,8 @@
 // Drives the built `bijam` executable as a user would: exit status, what lands
 // on stdout and stderr, and what is (not) left on disk.
 
+#include "tests/cli_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -13,56 +15,9 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using namespace bijam::test;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    static int counter = 0;
-    path = fs::temp_directory_path() / ("bijam_test_cli_" + tag + "_" + std::to_string(::getpid()) +
-                                        "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `bijam <args>` from `cwd` with output captured beside, not inside, it.
-// The timeout keeps a bad input that is wrongly accepted from hanging the suite.
-Outcome bijam(const std::string& args, const fs::path& cwd, const fs::path& capture) {
-  const fs::path out = capture / "stdout", err = capture / "stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 '" BIJAM_EXECUTABLE "' " +
-                          args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int raw = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
-}
-
-std::size_t lines(const std::string& s) {
-  std::size_t n = 0;
-  for (char c : s)
-    n += c == '\n';
-  return n;
-}
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> out;
@@ -143,7 +98,7 @@ TEST_CASE("every bad input of issue 2 gives exit 2, one line on stderr and no fi
   };
   for (const std::string& args : bad) {
     INFO("bijam run " << args);
-    const Outcome o = bijam("run " + args + " -o '" + out + "'", work.path, capture.path);
+    const Outcome o = run_bijam("run " + args + " -o '" + out + "'", work.path, capture.path);
     CHECK(o.status == 2);
     CHECK(lines(o.err) == 1);
     CHECK(o.err.rfind("bijam: ", 0) == 0);
@@ -170,7 +125,7 @@ TEST_CASE("an output path that cannot be written is refused before the run", "[c
   for (const std::string& o : outputs) {
     INFO("-o " << o);
     const std::string quoted = o == "''" ? o : "'" + o + "'";
-    const Outcome r = bijam(ok + " -o " + quoted, work.path, capture.path);
+    const Outcome r = run_bijam(ok + " -o " + quoted, work.path, capture.path);
     CHECK(r.status == 2);
     CHECK(lines(r.err) == 1);
     CHECK(r.err.rfind("bijam: ", 0) == 0);
@@ -185,7 +140,7 @@ TEST_CASE("commands and flags that are not bijam's are refused in one line", "[c
   TempDir work("work"), capture("capture");
   for (const char* args : {"", "frobnicate", "--bogus", "run --delta"}) {
     INFO("bijam " << args);
-    const Outcome o = bijam(args, work.path, capture.path);
+    const Outcome o = run_bijam(args, work.path, capture.path);
     CHECK(o.status == 2);
     CHECK(lines(o.err) == 1);
     CHECK(o.err.rfind("bijam: ", 0) == 0);
@@ -195,11 +150,11 @@ TEST_CASE("commands and flags that are not bijam's are refused in one line", "[c
 
 TEST_CASE("--help states the options, their defaults and the exit statuses", "[cli]") {
   TempDir work("work"), capture("capture");
-  const Outcome top = bijam("--help", work.path, capture.path);
+  const Outcome top = run_bijam("--help", work.path, capture.path);
   CHECK(top.status == 0);
   CHECK(top.out.find("run") != std::string::npos);
 
-  const Outcome run = bijam("run --help", work.path, capture.path);
+  const Outcome run = run_bijam("run --help", work.path, capture.path);
   CHECK(run.status == 0);
   CHECK(run.err.empty());
   for (const char* needle : {"--backend",
@@ -243,7 +198,7 @@ TEST_CASE("--help states the options, their defaults and the exit statuses", "[c
     CHECK(run.out.find(needle) != std::string::npos);
   }
 
-  const Outcome version = bijam("--version", work.path, capture.path);
+  const Outcome version = run_bijam("--version", work.path, capture.path);
   CHECK(version.status == 0);
   CHECK_FALSE(version.out.empty());
   CHECK(entries(work.path).empty());

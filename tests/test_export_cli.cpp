@@ -4,6 +4,8 @@
 #include "backbone/run_record.hpp"
 #include "packing/configuration_io.hpp"
 
+#include "tests/cli_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -22,59 +24,9 @@
 
 using namespace bijam;
 namespace fs = std::filesystem;
+using namespace bijam::test;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    static int counter = 0;
-    path =
-        fs::temp_directory_path() / ("bijam_test_export_cli_" + tag + "_" +
-                                     std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `[env] bijam <args>` in cwd, capturing stdout and stderr beside it.
-Outcome run_bijam(const std::string& args, const fs::path& cwd, const fs::path& capture,
-                  const std::string& env = "") {
-  const fs::path out = capture / "stdout", err = capture / "stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 " +
-                          (env.empty() ? "" : "env " + env + " ") + "'" BIJAM_EXECUTABLE "' " +
-                          args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int raw = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
-}
-
-std::size_t lines(const std::string& s) {
-  std::size_t n = 0;
-  for (char c : s)
-    n += c == '\n';
-  return n;
-}
 
 std::set<std::string> entries(const fs::path& dir) {
   std::set<std::string> out;

@@ -1,0 +1,71 @@
+#pragma once
+
+// What the tests that drive the built `bijam` executable share: a scratch
+// folder, running a command with its output captured, and reading it back.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace bijam::test {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag) {
+    static int counter = 0;
+    path = fs::temp_directory_path() / ("bijam_test_" + tag + "_" + std::to_string(::getpid()) +
+                                        "_" + std::to_string(counter++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `[env] bijam <args>` from `cwd` with stdout and stderr captured in
+// `capture` (beside, not inside, cwd). The timeout keeps a bad input that is
+// wrongly accepted from hanging the suite.
+inline Outcome run_bijam(const std::string& args, const fs::path& cwd, const fs::path& capture,
+                         const std::string& env = "") {
+  const fs::path out = capture / "stdout", err = capture / "stderr";
+  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 " +
+                          (env.empty() ? "" : "env " + env + " ") + "'" BIJAM_EXECUTABLE "' " +
+                          args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  return o;
+}
+
+inline std::size_t lines(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s)
+    n += c == '\n';
+  return n;
+}
+
+} // namespace bijam::test
