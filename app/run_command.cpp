@@ -133,8 +133,9 @@ RunOptions::RunOptions(CLI::App& cmd) {
       ->capture_default_str()
       ->group(protocol);
 
-  cmd.add_option("--backbone", backbone_,
-                 "backbone rule: paper (Z >= 4) or pruned (iterative removal of Z < 3)")
+  cmd.add_option(
+         "--backbone", backbone_,
+         "backbone rule: pruned (iterative removal of Z < 3, the rigid cluster) or paper (Z >= 4)")
       ->capture_default_str()
       ->group(analysis);
   cmd.add_option("--ns-threshold", rq.locator.ns_threshold,
@@ -156,6 +157,11 @@ RunOptions::RunOptions(CLI::App& cmd) {
       ->group(analysis);
   cmd.add_option("--min-gap", rq.locator.min_gap,
                  "phi_J2 must lie this far above phi_J1 to count as a second transition (>= 0)")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--min-rise", rq.locator.min_rise,
+                 "n_S (as --ns-fraction) must rise this much from phi_J1 to phi_J2 for a second "
+                 "transition, in [0, 1]")
       ->capture_default_str()
       ->group(analysis);
   persistence_opt_ =
@@ -362,6 +368,8 @@ RunSpec RunOptions::spec() const {
     bad(fmt::format("--energy-threshold = {} must be positive", rq.locator.energy_threshold));
   if (!(rq.locator.min_gap >= 0.0))
     bad(fmt::format("--min-gap = {} must be at least 0", rq.locator.min_gap));
+  if (!(rq.locator.min_rise >= 0.0 && rq.locator.min_rise <= 1.0))
+    bad(fmt::format("--min-rise = {} must lie in [0, 1]", rq.locator.min_rise));
   if (persistence_opt_->count() > 0 && persistence_ < 1)
     bad(fmt::format("--persistence = {} must be at least 1", persistence_));
 

@@ -33,7 +33,7 @@ private:
   double xs_ = 0.0, fn_ = 0.0;
   std::int64_t n_ = 1000;
   std::string seed_;
-  std::string backbone_ = "paper";
+  std::string backbone_ = "pruned";
   std::string damping_ = "paper";
   std::string ns_fraction_;
   std::int64_t max_iterations_ = 0;

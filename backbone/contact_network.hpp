@@ -19,7 +19,11 @@ enum class BackboneRule {
 };
 
 struct NetworkOptions {
-  BackboneRule rule = BackboneRule::Paper;
+  // Pruned by default: in minimised packings, which sit near isostaticity, about
+  // half of the rigid cluster has Z = 3, so Z >= 4 misses much of it; with it the
+  // small disks at delta = 0.15, X_S = 0.1 never reach n_S* = 0.6 below phi = 0.95
+  // (0.39 of all disks) and the paper's second transition is not found.
+  BackboneRule rule = BackboneRule::Pruned;
   // A pair counts as a contact only if its elastic energy exceeds this: what
   // lies below is the residue a minimiser leaves in an unjammed state, not a
   // load-bearing contact (1e-22 is an overlap of 1.4e-11 d_L harmonic, about

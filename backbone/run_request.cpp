@@ -20,6 +20,7 @@ void record_request_parameters(Parameters& p, const RunRequest& r) {
   p.set("ns_threshold", r.locator.ns_threshold);
   p.set("ns_normalisation", std::string(r.locator.ns_of_all ? "all" : "species"));
   p.set("j2_min_gap", r.locator.min_gap);
+  p.set("j2_min_rise", r.locator.min_rise);
   p.set("persistence", static_cast<std::int64_t>(r.locator.persistence));
 }
 

@@ -84,8 +84,10 @@ Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt) {
   const std::size_t j2 = order[end_ns - 1];
   const double phi_j2 = states[j2].phi;
   // A second transition needs positive evidence at phi_J1, so NaN there rules it out.
-  const bool small_out_at_j1 = small_fraction_for_threshold(states[j1], opt) < opt.ns_threshold;
-  if (small_out_at_j1 && phi_j2 >= t.phi_j1 + opt.min_gap) {
+  const double ns_j1 = small_fraction_for_threshold(states[j1], opt);
+  const bool small_out_at_j1 = ns_j1 < opt.ns_threshold;
+  const bool enough_joined = small_fraction_for_threshold(states[j2], opt) - ns_j1 >= opt.min_rise;
+  if (small_out_at_j1 && enough_joined && phi_j2 >= t.phi_j1 + opt.min_gap) {
     t.count = 2;
     t.phi_j2 = phi_j2;
     t.index_j2 = j2;

@@ -26,6 +26,12 @@ struct LocatorOptions {
   // the gradual rise of n_S through n_S* just above a single transition is not
   // taken for a second one (it crosses 2-3e-3 above phi_J1 in the 50:50 mixture).
   double min_gap = 5e-3;
+  // n_S (in the normalisation of ns_of_all) must rise at least this much from
+  // phi_J1 to phi_J2. The paper's second transition is "more than 10 % of small
+  // particles" joining the jammed structure (n~_S = n_S2 - n_S1); without it a
+  // mixture whose n_S at phi_J1 sits just under n_S* (delta = 0.5, X_S = 0.3:
+  // 0.57 of all disks) would report a second transition for a rise of 0.03.
+  double min_rise = 0.1;
   // A branch counts as unjammed only after this many consecutive unjammed states,
   // so one noisy sample does not end it (1 is exact for minimised traces).
   std::size_t persistence = 1;
@@ -47,7 +53,7 @@ double small_fraction_for_threshold(const StateObservables& s, const LocatorOpti
 // down, as along a decompression): phi_J1 is the lowest phi of the rigid stretch
 // that starts at the highest phi; phi_J2 the lowest phi above phi_J1 from which
 // n_S stays at or above n_S* up the branch, reported only if it lies min_gap above
-// phi_J1 and n_S at phi_J1 was below n_S*.
+// phi_J1, n_S at phi_J1 was below n_S*, and n_S rose by at least min_rise.
 Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt);
 
 } // namespace bijam

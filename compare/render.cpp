@@ -204,8 +204,8 @@ FigureFiles figure_files(const std::string& picture) {
 Figure state_figure(const FullState& state, const FigureFiles& files, const std::string& title) {
   const Packing& p = state.packing;
   const std::size_t n = p.size();
-  if (state.cls.size() != n || state.z.size() != n)
-    throw InputError("the state holds no class and Z for every disk");
+  if (state.z.size() != n)
+    throw InputError("the state holds no Z for every disk");
   const double box = p.box;
 
   Figure fig;
@@ -222,7 +222,8 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
     for (std::size_t i = 0; i < n; ++i) {
       if (p.species[i] != want)
         continue;
-      const int cls = static_cast<int>(state.cls[i]);
+      // Coloured by Z as in the paper's Fig. 3, whatever rule chose the backbone.
+      const int cls = state.z[i] >= 4 ? 2 : (state.z[i] == 3 ? 1 : 0);
       ++counts[std::clamp(cls, 0, 2)];
       n_small += block;
       const double r = p.radius[i];

@@ -172,6 +172,7 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   if (coarse.count > 0 && request.composition.n_small > 0) {
     LocatorOptions any_gap = locator;
     any_gap.min_gap = 0.0;
+    any_gap.min_rise = 0.0;
     const Transitions candidate = locate_transitions(decompression.trace, any_gap);
     if (candidate.index_j2) {
       const std::size_t upper = *candidate.index_j2;

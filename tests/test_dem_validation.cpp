@@ -95,16 +95,10 @@ void check_two_transitions(BackboneRule rule) {
 
 } // namespace
 
-// With the paper's Z >= 4 backbone neither backend sees n_S (of all disks) reach
-// n_S* = 0.6 by phi_max = 0.95 (seed 1: 0.38 DEM, 0.41 FIRE), so both find one
-// transition, within 5e-4 of each other (0.8965 DEM, 0.8961 FIRE): a measured
-// disagreement with the paper, shared by the backends, kept visible.
-TEST_CASE("delta = 0.15, X_S = 0.1, N = 1000: two transitions by both backends (paper backbone)",
-          "[dem][fire][validation][!mayfail]") {
-  check_two_transitions(BackboneRule::Paper);
-}
-
-TEST_CASE("delta = 0.15, X_S = 0.1, N = 1000: two transitions by both backends (pruned backbone)",
+// Both backends with the default (pruned) backbone. With the paper's Z >= 4 class
+// neither sees n_S (of all disks) reach n_S* = 0.6 by phi_max = 0.95 (seed 1:
+// 0.38 DEM, 0.41 FIRE); test_fire_backend asserts that finding for FIRE.
+TEST_CASE("delta = 0.15, X_S = 0.1, N = 1000: two transitions by both backends",
           "[dem][fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);
 }

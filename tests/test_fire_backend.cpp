@@ -126,16 +126,31 @@ void check_two_transitions(BackboneRule rule) {
 
 } // namespace
 
-// With the paper's Z >= 4 backbone, quasi-static packings of this mixture have
-// not reached n_S* = 0.6 (of all disks) by phi_max = 0.95 (0.41 at seed 1), so
-// no second transition is found: a measured disagreement with the paper, kept
-// visible here rather than tuned away.
-TEST_CASE("validation: delta = 0.15, X_S = 0.1 jams twice (paper backbone)",
-          "[fire][validation][!mayfail]") {
-  check_two_transitions(BackboneRule::Paper);
-}
-
-TEST_CASE("validation: delta = 0.15, X_S = 0.1 jams twice (pruned backbone)",
+TEST_CASE("validation: delta = 0.15, X_S = 0.1 jams twice (default, pruned backbone)",
           "[fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);
+}
+
+// The paper's Z >= 4 class counted as the backbone: quasi-static packings sit near
+// isostaticity, where much of the rigid cluster has Z = 3, so n_S (of all disks)
+// stays below n_S* = 0.6 all the way to phi_max = 0.95 (0.39 at seed 1) and only
+// one transition is found. Asserted, so that a change of this finding is seen.
+TEST_CASE("validation: with the Z >= 4 backbone delta = 0.15, X_S = 0.1 never reaches n_S*",
+          "[fire][validation]") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    RunRequest r;
+    r.composition = composition_from_xs(0.15, 0.1, 1000);
+    r.seed = seed;
+    r.network.rule = BackboneRule::Paper;
+    const RunResult res = run_fire(r, FireSettings{});
+    double top_ns = 0.0;
+    for (const Trace& t : res.traces)
+      for (const StateObservables& s : t.states)
+        top_ns = std::max(top_ns, s.n_small_of_all);
+    WARN("seed " << seed << ": highest n_S of all " << top_ns << ", phi_J1 "
+                 << res.transitions.phi_j1);
+    CHECK(res.transitions.count == 1);
+    CHECK(top_ns < r.locator.ns_threshold);
+    CHECK(top_ns > 0.2); // the small disks do join, only not enough of them
+  }
 }

@@ -147,6 +147,36 @@ TEST_CASE("n_S passing n_S* closer to phi_J1 than min_gap: one transition", "[tr
   CHECK(*two.phi_j2 == Approx(0.8206).margin(1e-12));
 }
 
+TEST_CASE("n_S creeping over n_S* from just below it: one transition", "[transitions]") {
+  // A single jamming whose n_S at phi_J1 sits just under n_S* and edges over it
+  // later: not the paper's second transition, where more than 10 % join.
+  Profile pr;
+  pr.phi_c1 = 0.82005;
+  pr.phi_c2 = 0.85005;
+  pr.ns_low = 0.57;
+  pr.ns_high = 0.63;
+  const Trace t = decompression(pr);
+  const Transitions one = locate_transitions(t, per_species());
+  CHECK(one.count == 1);
+  CHECK_FALSE(one.phi_j2.has_value());
+
+  LocatorOptions any_rise = per_species();
+  any_rise.min_rise = 0.05;
+  const Transitions two = locate_transitions(t, any_rise);
+  CHECK(two.count == 2);
+  CHECK(*two.phi_j2 == Approx(0.8501).margin(1e-12));
+
+  // A rise of exactly min_rise counts, one just short of it does not.
+  LocatorOptions exact = per_species();
+  exact.min_rise = 0.0625;
+  Profile edge = pr;
+  edge.ns_low = 0.5625; // 0.625 - 0.0625, both exact in binary
+  edge.ns_high = 0.625;
+  CHECK(locate_transitions(decompression(edge), exact).count == 2);
+  exact.min_rise = 0.0626;
+  CHECK(locate_transitions(decompression(edge), exact).count == 1);
+}
+
 TEST_CASE("noise: persistence rides over isolated spikes, dips and n_S outliers", "[transitions]") {
   Profile pr;
   pr.phi_c1 = 0.82005;
