@@ -1,3 +1,5 @@
+#include "app/compare_command.hpp"
+#include "app/converge_command.hpp"
 #include "app/diagram_command.hpp"
 #include "app/export_command.hpp"
 #include "app/render_command.hpp"
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
   bijam::app::DiagramCommand diagram(app);
   bijam::app::ExportCommand export_command(app);
   bijam::app::RenderCommand render(app);
+  bijam::app::ConvergeCommand converge(app);
+  bijam::app::CompareCommand compare(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';
@@ -84,6 +88,10 @@ int main(int argc, char** argv) {
       return export_command.execute();
     if (render.command()->parsed())
       return render.execute();
+    if (converge.command()->parsed())
+      return converge.execute();
+    if (compare.command()->parsed())
+      return compare.execute();
     return fail(2, "no command given; commands are: " + commands);
   } catch (const bijam::InputError& e) {
     return fail(2, e.what());

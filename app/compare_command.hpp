@@ -1,0 +1,23 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace bijam::app {
+
+// `bijam compare A B -o REPORT/`: two sweep or run files (one per backend, say) at the
+// grid points they share: phi_J1 and phi_J2 differences and transition counts.
+class CompareCommand {
+public:
+  explicit CompareCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  std::string a_, b_, output_;
+  std::size_t worst_ = 5;
+};
+
+} // namespace bijam::app

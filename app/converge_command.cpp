@@ -1,0 +1,420 @@
+#include "app/converge_command.hpp"
+
+#include "app/run_command.hpp"
+#include "backbone/run_record.hpp"
+#include "compare/convergence.hpp"
+#include "compare/convergence_file.hpp"
+#include "compare/convergence_report.hpp"
+#include "compare/render.hpp"
+#include "compare/report_folder.hpp"
+#include "packing/error.hpp"
+#include "sweeps/batch_runner.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+namespace bijam::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void bad(const std::string& what) {
+  throw InputError(what);
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : text) {
+    if (c == sep) {
+      out.push_back(item);
+      item.clear();
+    } else if (c != ' ') {
+      item += c;
+    }
+  }
+  out.push_back(item);
+  return out;
+}
+
+std::uint64_t whole_number(const std::string& s, const std::string& list) {
+  std::uint64_t v = 0;
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc() || ptr != end)
+    bad(fmt::format("--seeds '{}': '{}' is not a whole number from 0 to 2^64 - 1; give seeds "
+                    "as a list of numbers and ranges, e.g. 1-3 or 1,4,7-9",
+                    list, s));
+  return v;
+}
+
+// "1-3", "1,4,7-9": every seed once, in the order given.
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  constexpr std::uint64_t most = 10000;
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const std::string& item : split(text, ',')) {
+    if (item.empty())
+      bad(fmt::format("--seeds '{}' has an empty item; give e.g. 1-3 or 1,4,7-9", text));
+    const auto dash = item.find('-');
+    const std::uint64_t lo = whole_number(item.substr(0, dash), text);
+    const std::uint64_t hi =
+        dash == std::string::npos ? lo : whole_number(item.substr(dash + 1), text);
+    if (hi < lo)
+      bad(fmt::format("--seeds '{}': the range {} runs backwards; write it {}-{}", text, item, hi,
+                      lo));
+    if (hi - lo >= most || seeds.size() + (hi - lo) >= most)
+      bad(fmt::format("--seeds '{}' asks for more than {} seeds", text, most));
+    for (std::uint64_t s = lo;; ++s) {
+      if (!seen.insert(s).second)
+        bad(fmt::format("--seeds '{}' names seed {} twice", text, s));
+      seeds.push_back(s);
+      if (s == hi)
+        break;
+    }
+  }
+  return seeds;
+}
+
+struct Rate {
+  double value;
+  std::string text; // as typed, handed to `bijam run --rate`
+};
+
+std::vector<Rate> parse_rates(const std::string& text) {
+  std::vector<Rate> rates;
+  for (const std::string& item : split(text, ',')) {
+    double v = 0.0;
+    const char* end = item.data() + item.size();
+    const auto [ptr, ec] = std::from_chars(item.data(), end, v);
+    if (item.empty() || ec != std::errc() || ptr != end || !std::isfinite(v) || !(v > 0.0))
+      bad(fmt::format("--rates '{}': '{}' is not a positive number; give the DEM peak strain "
+                      "rates eps_dot t_c as a comma-separated list, e.g. 1e-3,3e-4,1e-4",
+                      text, item));
+    for (const Rate& r : rates)
+      if (r.value == v)
+        bad(fmt::format("--rates '{}' names the rate {} twice", text, item));
+    rates.push_back({v, item});
+  }
+  return rates;
+}
+
+std::vector<std::string> parse_dampings(const std::string& text) {
+  std::vector<std::string> out;
+  for (const std::string& item : split(text, ',')) {
+    if (item != "paper" && item != "overdamped")
+      bad(fmt::format("--damping '{}': unknown regime '{}'; allowed are paper, overdamped, or "
+                      "both as paper,overdamped",
+                      text, item));
+    if (std::find(out.begin(), out.end(), item) != out.end())
+      bad(fmt::format("--damping '{}' names {} twice", text, item));
+    out.push_back(item);
+  }
+  return out;
+}
+
+// The `bijam run` options given to converge, split by the backend they apply to, so
+// the FIRE runs get no DEM option and the other way round.
+struct PassThrough {
+  std::vector<std::string> common, fire, dem;
+};
+
+PassThrough split_run_options(const std::vector<std::string>& extras) {
+  CLI::App probe("bijam run options", "bijam converge");
+  RunOptions options(probe);
+  std::vector<std::string> reversed(extras.rbegin(), extras.rend());
+  try {
+    probe.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    bad(fmt::format("{}; converge takes its own options (bijam converge --help) and any 'bijam "
+                    "run' option (bijam run --help)",
+                    e.what()));
+  }
+  PassThrough p;
+  for (const CLI::Option* o : probe.get_options()) {
+    if (o->count() == 0)
+      continue;
+    const std::string name = o->get_name();
+    if (name == "--backend")
+      bad("--backend: converge runs both backends, FIRE once per seed and DEM at every rate");
+    if (name == "--seed")
+      bad("--seed: give the seeds of a study with --seeds, e.g. --seeds 1-3");
+    if (name == "--rate")
+      bad("--rate: give the DEM rates of a study with --rates, e.g. --rates 1e-3,3e-4,1e-4");
+    const std::string& group = o->get_group();
+    std::vector<std::string>& to = group.find("--backend fire") != std::string::npos  ? p.fire
+                                   : group.find("--backend dem") != std::string::npos ? p.dem
+                                                                                      : p.common;
+    for (const std::string& v : o->results()) {
+      to.push_back(name);
+      to.push_back(v);
+    }
+  }
+  return p;
+}
+
+struct TaskInfo {
+  std::uint64_t seed;
+  std::string backend, damping;
+  double rate;
+};
+
+std::string default_report_folder(const std::string& output) {
+  fs::path p(output);
+  if (p.has_extension())
+    return p.replace_extension().string();
+  return output + ".report";
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+nlohmann::json number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+nlohmann::json line_json(const ConvergenceLine& l) {
+  const RateFit& f = l.fit;
+  const bool compared = l.agreement != Agreement::Unknown;
+  auto stat = [](const SeedStat& s) {
+    return s.count ? nlohmann::json{{"mean", s.mean}, {"std", s.std}, {"count", s.count}}
+                   : nlohmann::json(nullptr);
+  };
+  nlohmann::json rates = nlohmann::json::array();
+  for (const RateRow& r : l.rates)
+    rates.push_back({{"rate", r.rate},
+                     {"runs", r.runs},
+                     {"found", r.found},
+                     {"mean", r.found ? number(r.stat.mean) : nlohmann::json(nullptr)},
+                     {"std", r.found ? number(r.stat.std) : nlohmann::json(nullptr)},
+                     {"fit_error", r.found ? number(r.fit_error) : nlohmann::json(nullptr)}});
+  return {{"transition", l.transition},
+          {"regime", l.regime},
+          {"rates", rates},
+          {"slowest_rate", l.dem.count ? number(l.slowest_rate) : nlohmann::json(nullptr)},
+          {"dem", stat(l.dem)},
+          {"fire", stat(l.fire)},
+          {"difference", compared ? number(l.difference) : nlohmann::json(nullptr)},
+          {"difference_error", compared ? number(l.difference_error) : nlohmann::json(nullptr)},
+          {"pairs", l.pairs},
+          {"agreement", agreement_name(l.agreement)},
+          {"fit",
+           {{"outcome", rate_outcome_name(f.outcome)},
+            {"established", f.established},
+            {"limit", f.established ? number(f.limit) : nlohmann::json(nullptr)},
+            {"limit_error", f.established ? number(l.limit_error) : nlohmann::json(nullptr)},
+            {"exponent", f.power_law ? number(f.exponent) : nlohmann::json(nullptr)},
+            {"drift_per_decade", f.points >= 2 ? number(f.drift_per_decade) : nlohmann::json()},
+            {"drift_error", f.points >= 2 ? number(f.drift_error) : nlohmann::json()},
+            {"reason", f.reason}}},
+          {"limit_difference",
+           compared && f.established ? number(l.limit_difference) : nlohmann::json(nullptr)},
+          {"limit_difference_error",
+           compared && f.established ? number(l.limit_difference_error) : nlohmann::json(nullptr)},
+          {"verdict", l.verdict}};
+}
+
+std::string duration(double s) {
+  const auto t = static_cast<long>(s + 0.5);
+  return t >= 60 ? fmt::format("{}m{:02d}s", t / 60, t % 60) : fmt::format("{:.1f}s", s);
+}
+
+} // namespace
+
+ConvergeCommand::ConvergeCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "converge", "Strain-rate convergence: DEM at several rates (in one or both damping "
+                  "regimes) and FIRE, per seed on the same initial disks; fits phi_J(rate) "
+                  "towards a rate-zero limit and states DEM against FIRE per transition.");
+  command_->allow_extras();
+  command_->add_option("--seeds", seeds_, "seeds as numbers and ranges, e.g. 1-3 or 1,4,7-9")
+      ->capture_default_str();
+  command_
+      ->add_option("--rates", rates_,
+                   "DEM peak strain rates eps_dot t_c, comma-separated, each in (0, 0.1]")
+      ->capture_default_str();
+  command_->add_option("--damping", damping_, "DEM damping regimes: paper, overdamped or both")
+      ->capture_default_str();
+  command_
+      ->add_option("-o,--output", output_,
+                   "the study's HDF5 file; finished runs are kept in OUTPUT.parts/")
+      ->required();
+  command_->add_option("--report", report_,
+                       "the report folder (default: OUTPUT without its extension, e.g. conv/ "
+                       "for conv.h5)");
+  command_->add_option("--jobs", jobs_, "runs at a time (default: the number of cores)");
+  command_->add_flag("--resume", resume_,
+                     "reuse the finished runs in OUTPUT.parts/ (and replace OUTPUT): "
+                     "run only what is missing");
+  command_
+      ->add_option("--tolerance", tolerance_,
+                   "|DEM - FIRE| below this counts as agreement even where the seed errors are "
+                   "smaller (> 0)")
+      ->capture_default_str();
+  command_->add_flag("--json", json_, "print one JSON object on stdout instead of the table");
+  command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  command_->footer(
+      "Every other option is a 'bijam run' option (bijam run --help): the composition "
+      "(--delta and --xs or --fn, -N, or --init), --contact, branch limits, thresholds; FIRE "
+      "options go to the FIRE runs only and DEM options to the DEM runs only. Exit status: 0 "
+      "done; 2 bad input (one line on stderr, nothing written); 3 done, but some run failed or "
+      "did not converge (said in the table, OUTPUT and the report); 1 any other failure.");
+}
+
+int ConvergeCommand::execute() const {
+  // Everything is checked before the first run starts.
+  const std::vector<std::uint64_t> seeds = parse_seeds(seeds_);
+  const std::vector<Rate> rates = parse_rates(rates_);
+  const std::vector<std::string> dampings = parse_dampings(damping_);
+  if (!(tolerance_ > 0.0) || !std::isfinite(tolerance_))
+    bad(fmt::format("--tolerance = {} must be a positive number", tolerance_));
+  const PassThrough pass = split_run_options(command_->remaining());
+
+  std::vector<BatchTask> tasks;
+  std::vector<TaskInfo> info;
+  auto add = [&](const TaskInfo& t, const std::string& rate_text) {
+    BatchTask b;
+    b.arguments = pass.common;
+    const bool fire = t.backend == "fire";
+    const auto& own = fire ? pass.fire : pass.dem;
+    b.arguments.insert(b.arguments.end(), own.begin(), own.end());
+    b.arguments.insert(b.arguments.end(),
+                       {"--backend", t.backend, "--seed", std::to_string(t.seed)});
+    if (!fire)
+      b.arguments.insert(b.arguments.end(), {"--rate", rate_text, "--damping", t.damping});
+    b.name = fire ? fmt::format("fire-seed{}", t.seed)
+                  : fmt::format("dem-{}-rate{:g}-seed{}", t.damping, t.rate, t.seed);
+    try {
+      b.spec = run_spec_from_arguments(b.arguments);
+    } catch (const InputError& e) {
+      bad(fmt::format("{}: {}", fire ? "the FIRE runs" : fmt::format("DEM at rate {}", rate_text),
+                      e.what()));
+    }
+    b.cost_class = t.backend;
+    b.cost = fire ? 1.0 : 1.0 / t.rate;
+    tasks.push_back(std::move(b));
+    info.push_back(t);
+  };
+  // FIRE first, the quasi-static reference; then DEM slowest first, so that parallel
+  // jobs do not end waiting for one long run.
+  for (std::uint64_t s : seeds)
+    add({s, "fire", "", std::nan("")}, "");
+  std::vector<Rate> slowest_first = rates;
+  std::sort(slowest_first.begin(), slowest_first.end(),
+            [](const Rate& a, const Rate& b) { return a.value < b.value; });
+  for (const Rate& r : slowest_first)
+    for (const std::string& d : dampings)
+      for (std::uint64_t s : seeds)
+        add({s, "dem", d, r.value}, r.text);
+
+  const std::string parts = output_ + ".parts";
+  check_output_writable(output_);
+  std::error_code ec;
+  if (fs::exists(output_, ec)) {
+    if (!is_convergence_file(output_))
+      bad(fmt::format("{} exists and is not a bijam convergence file; choose another output",
+                      output_));
+    if (!resume_)
+      bad(fmt::format("{} already exists: pass --resume to reuse its finished runs (in {}) and "
+                      "replace it, or choose another output",
+                      output_, parts));
+  }
+  if (fs::exists(parts, ec)) {
+    if (!fs::is_directory(parts, ec))
+      bad(fmt::format("{} exists and is not a folder", parts));
+    if (!resume_)
+      bad(fmt::format("{} holds the runs of an earlier study: pass --resume to reuse them, or "
+                      "remove it",
+                      parts));
+  }
+  const std::string report = report_.empty() ? default_report_folder(output_) : report_;
+  const fs::path folder = check_report_folder(report, convergence_report_marker);
+  if (folder == fs::absolute(parts).lexically_normal())
+    bad(fmt::format("the report folder {} is the parts folder; choose another --report", report));
+  if (find_gnuplot().empty())
+    bad("gnuplot is not installed (not found on PATH); the report's figure needs it (Debian: "
+        "apt-get install gnuplot-nox)");
+
+  BatchOptions batch;
+  batch.parts = parts;
+  batch.jobs = jobs_ > 0 ? jobs_ : std::max(1u, std::thread::hardware_concurrency());
+  batch.label = "converge";
+  if (!quiet_)
+    batch.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  const BatchOutcome outcome = run_batch(tasks, batch);
+
+  std::vector<ConvergenceRun> runs;
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const TaskInfo& t = info[k];
+    if (!outcome.parts[k].empty())
+      runs.push_back(
+          finished_run(read_run_file(outcome.parts[k]), t.damping, t.rate, outcome.parts[k]));
+    else
+      runs.push_back(failed_run(t.seed, t.backend, t.damping, t.rate, outcome.errors[k]));
+  }
+
+  ConvergenceStudy study;
+  const RunSpec& first = tasks.front().spec;
+  study.composition = first.request.composition;
+  study.contact = first.request.contact;
+  study.seeds = seeds;
+  for (const Rate& r : rates)
+    study.rates.push_back(r.value);
+  study.dampings = dampings;
+  study.run_arguments = pass.common;
+  study.run_arguments.insert(study.run_arguments.end(), pass.fire.begin(), pass.fire.end());
+  study.run_arguments.insert(study.run_arguments.end(), pass.dem.begin(), pass.dem.end());
+  study.command = fmt::format("bijam converge --seeds {} --rates {} --damping {} -o {}{}{}", seeds_,
+                              rates_, damping_, output_, study.run_arguments.empty() ? "" : " ",
+                              joined(study.run_arguments));
+  study.fire_resolution = first.fire.j1_resolution;
+  study.dem_resolution = tasks.back().spec.dem.sample_dphi;
+
+  ConvergenceOptions options;
+  options.tolerance = tolerance_;
+  const ConvergenceAnalysis analysis = analyse_convergence(study, runs, options);
+  write_convergence_file(output_, study, runs, analysis, options);
+  write_convergence_report(folder, output_, study, analysis, options);
+
+  if (json_) {
+    nlohmann::json lines = nlohmann::json::array();
+    for (const ConvergenceLine& l : analysis.lines)
+      lines.push_back(line_json(l));
+    std::cout << nlohmann::json{{"output", output_},
+                                {"report", folder.string()},
+                                {"runs", analysis.runs},
+                                {"already_done", outcome.already_done},
+                                {"ran", outcome.ran},
+                                {"failed", analysis.failed},
+                                {"unconverged", analysis.unconverged},
+                                {"notes", analysis.notes},
+                                {"lines", lines}}
+                     .dump()
+              << '\n';
+  } else {
+    std::cout << fmt::format("{}: {} runs ({} already done, {} run now, {} failed, {} not "
+                             "converged) in {}; report in {}\n",
+                             output_, analysis.runs, outcome.already_done, outcome.ran,
+                             analysis.failed, analysis.unconverged, duration(outcome.wall_seconds),
+                             folder.string());
+    for (const std::string& line : convergence_table(analysis))
+      std::cout << line << '\n';
+    for (const std::string& n : analysis.notes)
+      std::cout << "note: " << n << '\n';
+  }
+  return analysis.failed + analysis.unconverged > 0 ? 3 : 0;
+}
+
+} // namespace bijam::app

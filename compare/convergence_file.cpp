@@ -1,0 +1,282 @@
+#include "compare/convergence_file.hpp"
+
+#include "backbone/run_record.hpp"
+#include "packing/hdf5_file.hpp"
+#include "packing/version.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace bijam {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (const auto& x : v)
+    s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+std::string run_group(std::size_t k) {
+  return fmt::format("run-{:04d}", k);
+}
+
+// The run summary's keys stored as table columns, with how they are stored.
+enum class Kind { Int, Double, Text };
+struct SummaryColumn {
+  const char* name;
+  Kind kind;
+};
+constexpr SummaryColumn summary_columns[] = {
+    {"converged", Kind::Int},      {"transitions", Kind::Int},
+    {"phi_J1", Kind::Double},      {"phi_J2", Kind::Double},
+    {"n_L1", Kind::Double},        {"n_S1", Kind::Double},
+    {"n_L2", Kind::Double},        {"n_S2", Kind::Double},
+    {"n_L1_of_all", Kind::Double}, {"n_S1_of_all", Kind::Double},
+    {"n_L2_of_all", Kind::Double}, {"n_S2_of_all", Kind::Double},
+    {"alpha1", Kind::Double},      {"alpha2", Kind::Double},
+    {"Z1", Kind::Double},          {"Z2", Kind::Double},
+    {"P1", Kind::Double},          {"P2", Kind::Double},
+    {"rattlers1", Kind::Double},   {"rattlers2", Kind::Double},
+    {"wall_s", Kind::Double},      {"force_evaluations", Kind::Int},
+    {"minimisations", Kind::Int},  {"steps", Kind::Int},
+    {"warnings", Kind::Text},
+};
+
+std::string summary_text(const ConvergenceRun& r, const std::string& key) {
+  for (const auto& [k, v] : r.summary)
+    if (k == key && v)
+      if (const auto* s = std::get_if<std::string>(&*v))
+        return *s;
+  return {};
+}
+
+void write_table(hdf5::Group& g, const std::vector<ConvergenceRun>& runs) {
+  std::vector<std::int64_t> index, seed;
+  std::vector<std::string> group, backend, damping, status, error, part;
+  std::vector<double> rate;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const ConvergenceRun& r = runs[k];
+    index.push_back(static_cast<std::int64_t>(k));
+    group.push_back(r.result ? run_group(k) : std::string());
+    seed.push_back(static_cast<std::int64_t>(r.seed));
+    backend.push_back(r.backend);
+    damping.push_back(r.damping);
+    rate.push_back(r.rate);
+    status.push_back(r.status);
+    error.push_back(r.error);
+    part.push_back(std::filesystem::path(r.part).filename().string());
+  }
+  g.write_int64s("run", index);
+  g.write_strings("group", group);
+  g.write_int64s("seed", seed);
+  g.write_strings("backend", backend);
+  g.write_strings("damping", damping);
+  g.write_doubles("rate", rate);
+  g.write_strings("status", status);
+  g.write_strings("error", error);
+  g.write_strings("part", part);
+  std::string order = "run,group,seed,backend,damping,rate,status,error,part";
+  for (const SummaryColumn& c : summary_columns) {
+    order += std::string(",") + c.name;
+    if (c.kind == Kind::Text) {
+      std::vector<std::string> v;
+      for (const auto& r : runs)
+        v.push_back(summary_text(r, c.name));
+      g.write_strings(c.name, v);
+    } else if (c.kind == Kind::Int) {
+      std::vector<std::int64_t> v;
+      for (const auto& r : runs) {
+        const double x = r.number(c.name);
+        v.push_back(std::isfinite(x) ? std::llround(x) : -1);
+      }
+      g.write_int64s(c.name, v);
+    } else {
+      std::vector<double> v;
+      for (const auto& r : runs)
+        v.push_back(r.number(c.name));
+      g.write_doubles(c.name, v);
+    }
+  }
+  g.set_string("columns", order);
+  g.set_string("missing", "NaN in number columns, -1 in integer columns, \"\" in text");
+}
+
+void write_fit(hdf5::Group& g, const ConvergenceLine& l) {
+  const RateFit& f = l.fit;
+  g.set_int64("transition", l.transition);
+  g.set_string("regime", l.regime);
+  g.set_string("outcome", rate_outcome_name(f.outcome));
+  g.set_bool("established", f.established);
+  g.set_double("limit", f.established ? f.limit : NAN);
+  g.set_double("limit_error", f.established ? l.limit_error : NAN);
+  g.set_double("fit_limit_error", f.established ? f.limit_error : NAN);
+  g.set_bool("paired_errors", l.paired);
+  g.set_double("offset_error", l.offset_error);
+  g.set_int64("points", static_cast<std::int64_t>(f.points));
+  g.set_double("mean", f.mean);
+  g.set_double("mean_error", f.mean_error);
+  g.set_double("mean_chi2", f.mean_chi2);
+  g.set_double("mean_p", f.mean_p);
+  g.set_double("log_intercept", f.intercept);
+  g.set_double("drift_per_decade", f.drift_per_decade);
+  g.set_double("drift_error", f.drift_error);
+  g.set_bool("power_law", f.power_law);
+  g.set_double("phi0", f.power_law ? f.phi0 : NAN);
+  g.set_double("phi0_error", f.power_law ? f.phi0_error : NAN);
+  g.set_double("amplitude", f.power_law ? f.amplitude : NAN);
+  g.set_double("amplitude_error", f.power_law ? f.amplitude_error : NAN);
+  g.set_double("exponent", f.power_law ? f.exponent : NAN);
+  g.set_double("exponent_lo", f.power_law ? f.exponent_lo : NAN);
+  g.set_double("exponent_hi", f.power_law ? f.exponent_hi : NAN);
+  g.set_double("power_chi2", f.power_law ? f.power_chi2 : NAN);
+  g.set_int64("power_dof", f.power_dof);
+  g.set_double("worst_residual_sigma", f.power_law ? f.worst_residual : NAN);
+  g.set_double("extrapolation", f.power_law ? f.extrapolation : NAN);
+  g.set_double("last_step", f.last_step);
+  g.set_string("reason", f.reason);
+  std::vector<double> rate, mean, std, sem, err;
+  std::vector<std::int64_t> found, runs;
+  for (const RateRow& r : l.rates) {
+    rate.push_back(r.rate);
+    mean.push_back(r.found ? r.stat.mean : NAN);
+    std.push_back(r.found ? r.stat.std : NAN);
+    sem.push_back(r.found ? r.stat.sem : NAN);
+    err.push_back(r.found ? r.fit_error : NAN);
+    found.push_back(static_cast<std::int64_t>(r.found));
+    runs.push_back(static_cast<std::int64_t>(r.runs));
+  }
+  g.write_doubles("rate", rate);
+  g.write_doubles("mean", mean);
+  g.write_doubles("std", std);
+  g.write_doubles("sem", sem);
+  g.write_doubles("fit_error", err);
+  g.write_int64s("found", found);
+  g.write_int64s("runs", runs);
+}
+
+void write_verdict(hdf5::Group& g, const ConvergenceLine& l) {
+  g.set_int64("transition", l.transition);
+  g.set_string("regime", l.regime);
+  g.set_double("slowest_rate", l.dem.count ? l.slowest_rate : NAN);
+  g.set_double("dem_mean", l.dem.count ? l.dem.mean : NAN);
+  g.set_double("dem_std", l.dem.count ? l.dem.std : NAN);
+  g.set_int64("dem_count", static_cast<std::int64_t>(l.dem.count));
+  g.set_double("fire_mean", l.fire.count ? l.fire.mean : NAN);
+  g.set_double("fire_std", l.fire.count ? l.fire.std : NAN);
+  g.set_int64("fire_count", static_cast<std::int64_t>(l.fire.count));
+  g.set_int64("fire_runs", static_cast<std::int64_t>(l.fire_runs));
+  const bool compared = l.agreement != Agreement::Unknown;
+  g.set_double("difference", compared ? l.difference : NAN);
+  g.set_double("difference_error", compared ? l.difference_error : NAN);
+  g.set_int64("pairs", static_cast<std::int64_t>(l.pairs));
+  g.set_string("agreement", agreement_name(l.agreement));
+  const bool limit = compared && l.fit.established;
+  g.set_double("limit_difference", limit ? l.limit_difference : NAN);
+  g.set_double("limit_difference_error", limit ? l.limit_difference_error : NAN);
+  g.set_string("verdict", l.verdict);
+  std::vector<std::int64_t> seeds;
+  std::vector<double> d;
+  for (const auto& [seed, x] : l.differences) {
+    seeds.push_back(static_cast<std::int64_t>(seed));
+    d.push_back(x);
+  }
+  g.write_int64s("seeds", seeds);
+  g.write_doubles("differences", d);
+}
+
+} // namespace
+
+std::string convergence_line_name(const ConvergenceLine& line) {
+  return fmt::format("{}_J{}", line.regime, line.transition);
+}
+
+void write_convergence_file(const std::string& path, const ConvergenceStudy& study,
+                            const std::vector<ConvergenceRun>& runs,
+                            const ConvergenceAnalysis& analysis,
+                            const ConvergenceOptions& options) {
+  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
+  try {
+    {
+      hdf5::File f = hdf5::File::create(temp);
+      f.set_string("program", result_program);
+      f.set_string("kind", convergence_kind);
+      f.set_int64("schema", convergence_schema);
+      f.set_string("version", version);
+      const Composition& c = study.composition;
+      f.set_double("delta", c.delta);
+      f.set_double("xs_requested", c.xs_requested);
+      f.set_double("xs", c.xs);
+      f.set_double("fn", c.fn);
+      f.set_int64("N", static_cast<std::int64_t>(c.total()));
+      f.set_int64("N_L", static_cast<std::int64_t>(c.n_large));
+      f.set_int64("N_S", static_cast<std::int64_t>(c.n_small));
+      f.set_string("contact", study.contact);
+      std::vector<std::string> seeds, rates;
+      std::vector<std::int64_t> seed_values;
+      for (std::uint64_t s : study.seeds) {
+        seeds.push_back(std::to_string(s));
+        seed_values.push_back(static_cast<std::int64_t>(s));
+      }
+      for (double r : study.rates)
+        rates.push_back(fmt::format("{:g}", r));
+      f.set_string("seeds", joined(seeds, ","));
+      f.set_string("rates", joined(rates, ","));
+      f.set_string("damping", joined(study.dampings, ","));
+      f.set_string("run_arguments", joined(study.run_arguments, " "));
+      f.set_string("command", study.command);
+      f.set_double("tolerance", options.tolerance);
+      f.set_double("dem_resolution", study.dem_resolution);
+      f.set_int64("runs", static_cast<std::int64_t>(analysis.runs));
+      f.set_int64("failed", static_cast<std::int64_t>(analysis.failed));
+      f.set_int64("unconverged", static_cast<std::int64_t>(analysis.unconverged));
+      f.write_int64s("seeds", seed_values);
+      f.write_doubles("rates", study.rates);
+      {
+        hdf5::Group t = f.create_group("table");
+        write_table(t, runs);
+      }
+      {
+        hdf5::Group fits = f.create_group("fits");
+        hdf5::Group verdicts = f.create_group("verdicts");
+        for (const ConvergenceLine& l : analysis.lines) {
+          hdf5::Group g = fits.create_group(convergence_line_name(l));
+          write_fit(g, l);
+          hdf5::Group v = verdicts.create_group(convergence_line_name(l));
+          write_verdict(v, l);
+        }
+      }
+      {
+        hdf5::Group g = f.create_group("runs");
+        for (std::size_t k = 0; k < runs.size(); ++k)
+          if (runs[k].result) {
+            hdf5::Group r = g.create_group(run_group(k));
+            write_run(r, *runs[k].result);
+          }
+      }
+      f.close();
+    }
+    std::filesystem::rename(temp, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw;
+  }
+}
+
+bool is_convergence_file(const std::string& path) {
+  if (!hdf5::File::is_hdf5(path))
+    return false;
+  try {
+    const hdf5::File f = hdf5::File::open(path);
+    return f.has_attribute("kind") && f.attribute_kind("kind") == hdf5::AttributeKind::String &&
+           f.get_string("kind") == convergence_kind;
+  } catch (const hdf5::Error&) {
+    return false;
+  }
+}
+
+} // namespace bijam

@@ -1,0 +1,75 @@
+#pragma once
+
+#include "compare/seed_stat.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+// `bijam compare A B`: two result files (sweeps or single runs, typically one per
+// backend) point by point: phi_J1 and phi_J2 differences and transition counts at the
+// grid points they have in common.
+namespace bijam {
+
+// One run (a sweep row or a run file), as plain numbers.
+struct CrosscheckRun {
+  double delta = 0.0;
+  double xs_requested = 0.0; // the grid's composition as X_S (converted if given as f_n)
+  double xs = 0.0, fn = 0.0; // realised; NaN for a failed run
+  std::size_t n = 0;
+  std::uint64_t seed = 0;
+  bool finished = false; // false: the run failed
+  int transitions = 0;
+  double phi_j1 = 0.0, phi_j2 = 0.0; // NaN where absent
+};
+
+// One input file.
+struct CrosscheckSide {
+  std::string source; // the path, as given
+  std::string kind;   // "sweep" or "run"
+  std::string label;  // what it is, for people: backend, contact, minimiser
+  std::vector<CrosscheckRun> runs;
+};
+
+// One side at one grid point.
+struct CrosscheckCell {
+  std::size_t runs = 0, failed = 0, two = 0; // finished runs, failed ones, with two transitions
+  SeedValues phi_j1, phi_j2, transitions;    // per seed (transitions as a number)
+  SeedStat j1, j2;
+};
+
+// A difference A - B with its one-sigma error (NaN when it cannot be estimated).
+struct Difference {
+  bool present = false; // both sides have this transition
+  double value = 0.0, error = 0.0;
+  std::size_t pairs = 0; // > 0: the mean of per-seed differences over this many seeds
+};
+
+struct CrosscheckPoint {
+  double delta = 0.0, xs_requested = 0.0, xs = 0.0, fn = 0.0;
+  std::size_t n = 0;
+  CrosscheckCell a, b;
+  Difference j1, j2;
+  // Paired (both sides finished the same seeds): seeds whose transition counts differ.
+  // Unpaired: 1 if most runs of one side find two transitions and most of the other one.
+  std::size_t count_mismatch = 0;
+  bool paired = false;
+};
+
+struct Crosscheck {
+  std::vector<CrosscheckPoint> points; // worst first: count mismatches, then |dphi_J1|
+  std::size_t only_a = 0, only_b = 0;  // grid points in one file only
+  // Over the points with phi_J1 on both sides.
+  std::size_t compared_j1 = 0, compared_j2 = 0, significant_j1 = 0, significant_j2 = 0;
+  double max_abs_j1 = 0.0, mean_j1 = 0.0, mean_abs_j1 = 0.0;
+  long worst_j1 = -1; // the index in points where |dphi_J1| is largest, -1 if none
+  double max_abs_j2 = 0.0, mean_j2 = 0.0;
+  std::size_t mismatches = 0; // points with a count mismatch
+};
+
+// Matches the grid points (delta, X_S requested, N) of the two sides and compares them.
+// Throws InputError if they have no point in common.
+Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b);
+
+} // namespace bijam

@@ -1,0 +1,88 @@
+#include "compare/report_folder.hpp"
+
+#include "packing/error.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+#include <vector>
+
+namespace bijam {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool starts_with_marker(const fs::path& dir, const std::string& marker) {
+  std::ifstream in(dir / "report.md");
+  std::string line;
+  return in && std::getline(in, line) && line == marker;
+}
+
+} // namespace
+
+fs::path check_report_folder(const std::string& output, const std::string& marker) {
+  if (output.empty())
+    throw InputError("the report folder's path is empty");
+  fs::path target = fs::absolute(output).lexically_normal();
+  if (target.filename().empty())
+    target = target.parent_path();
+  std::error_code ec;
+  if (fs::exists(target, ec)) {
+    if (!fs::is_directory(target, ec))
+      throw InputError(fmt::format("{} exists and is not a folder", output));
+    if (!fs::is_empty(target, ec) && !starts_with_marker(target, marker))
+      throw InputError(fmt::format("{} exists and is not a report of this kind; remove it or "
+                                   "choose another folder",
+                                   output));
+  }
+  // The first existing parent must be a folder we can write in.
+  fs::path parent = target.parent_path();
+  while (!parent.empty() && !fs::exists(parent, ec))
+    parent = parent.parent_path();
+  if (parent.empty() || !fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0)
+    throw InputError(fmt::format("cannot write the report folder {}: {} is not a writable folder",
+                                 output,
+                                 parent.empty() ? std::string("its parent") : parent.string()));
+  return target;
+}
+
+void publish_report_folder(const fs::path& target,
+                           const std::function<void(const fs::path& temp)>& build) {
+  std::vector<fs::path> made;
+  for (fs::path p = target.parent_path(); !p.empty() && !fs::exists(p); p = p.parent_path())
+    made.push_back(p);
+  const std::string name = target.filename().string();
+  const fs::path temp = target.parent_path() / fmt::format(".{}.tmp-{}", name, ::getpid());
+  const fs::path old = target.parent_path() / fmt::format(".{}.old-{}", name, ::getpid());
+  std::error_code ec;
+  try {
+    fs::create_directories(temp);
+    build(temp);
+    if (fs::exists(target)) {
+      fs::rename(target, old);
+      fs::rename(temp, target);
+      fs::remove_all(old, ec);
+    } else {
+      fs::rename(temp, target);
+    }
+  } catch (...) {
+    fs::remove_all(temp, ec);
+    if (fs::exists(old, ec) && !fs::exists(target, ec))
+      fs::rename(old, target, ec);
+    for (const fs::path& p : made)
+      fs::remove(p, ec);
+    throw;
+  }
+}
+
+void write_report_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out)
+    throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+}
+
+} // namespace bijam

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+// A report is a folder (report.md, data, scripts, figures) that appears whole or not
+// at all: it is built in a hidden sibling folder and renamed into place.
+namespace bijam {
+
+// The absolute path of the report folder `output`. Throws InputError unless it is
+// absent, an empty folder, or a folder whose report.md starts with the line `marker`
+// (a previous report of the same kind, which will be replaced); so it can be called
+// before any long work, and nothing but a report is ever replaced.
+std::filesystem::path check_report_folder(const std::string& output, const std::string& marker);
+
+// Calls build(temp) on a fresh hidden folder beside target, then renames it onto
+// target (replacing a previous report there). If build throws, the temporary, and
+// any parent folders made for it, are removed, an earlier report is left intact,
+// and the exception is rethrown.
+void publish_report_folder(const std::filesystem::path& target,
+                           const std::function<void(const std::filesystem::path& temp)>& build);
+
+// Writes a text file (inside a folder that is being built); throws on failure.
+void write_report_file(const std::filesystem::path& path, const std::string& text);
+
+} // namespace bijam
