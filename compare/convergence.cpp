@@ -184,7 +184,15 @@ std::string verdict_of(const ConvergenceLine& l, const ConvergenceOptions& opt) 
       v += l.pairs == 1 ? " [one seed: resolution error only]" : " [unpaired]";
   }
   const RateFit& f = l.fit;
-  if (f.established)
+  if (f.established && f.outcome == RateOutcome::Flat)
+    v += l.fire.count > 0
+             ? fmt::format("; no significant rate dependence: rate->0 value {:.4f} ± "
+                           "{:.4f} (weighted mean), minus FIRE {:+.4f} ± {:.4f}",
+                           f.limit, l.limit_error, l.limit_difference, l.limit_difference_error)
+             : fmt::format("; no significant rate dependence: rate->0 value {:.4f} ± "
+                           "{:.4f} (weighted mean)",
+                           f.limit, l.limit_error);
+  else if (f.established)
     v += l.fire.count > 0
              ? fmt::format("; rate->0 limit {:.4f} ± {:.4f}, limit - FIRE = {:+.4f} "
                            "± {:.4f}",

@@ -147,9 +147,21 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
                 rows);
       const RateFit& f = l.fit;
       if (f.outcome != RateOutcome::Insufficient) {
+        // A trend without a limit is drawn over the measured rates only: it is no
+        // extrapolation.
+        double lo = xlimit, hi = rmax * 1.3;
+        if (!f.established) {
+          lo = std::numeric_limits<double>::infinity();
+          hi = 0.0;
+          for (const RateRow& r : l.rates)
+            if (r.found) {
+              lo = std::min(lo, r.rate);
+              hi = std::max(hi, r.rate);
+            }
+        }
         std::string curve;
         for (int j = 0; j <= 80; ++j) {
-          const double r = xlimit * std::pow(rmax * 1.3 / xlimit, j / 80.0);
+          const double r = lo * std::pow(hi / lo, j / 80.0);
           curve += fmt::format("{} {}\n", dat(r), dat(f.curve(r)));
         }
         const bool limit = f.established && f.outcome == RateOutcome::Limit;
@@ -159,19 +171,21 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
                               : f.outcome == RateOutcome::Flat ? "constant"
                                                                : "log trend"),
                   curve);
-        clauses.push_back(fmt::format(
-            "'' index {} using 1:2 with lines lw 1.5 lc rgb '{}' dt {} title '{}'", c, colour,
-            f.established ? 1 : 2,
-            limit ? fmt::format("fit {:.4f} + A rate^{{{:.2f}}}", f.limit, f.exponent)
-            : f.outcome == RateOutcome::Flat ? std::string("constant (no rate dependence)")
-                                             : fmt::format("log trend {:+.1e}/decade slower (no "
-                                                           "limit)",
-                                                           f.drift_per_decade)));
+        const std::string what =
+            limit ? fmt::format("power law to {:.4f}, b = {:.2f}", f.limit, f.exponent)
+            : f.outcome == RateOutcome::Flat
+                ? std::string(f.established ? "constant (no rate dependence)"
+                                            : "constant (no limit)")
+                : fmt::format("log trend {:+.1e} per decade slower (no limit)", f.drift_per_decade);
+        clauses.push_back(
+            fmt::format("'' index {} using 1:2 with lines lw 1.5 lc rgb '{}' dt {} title '{}: {}'",
+                        c, colour, f.established ? 1 : 2, l.regime, what));
       }
-      clauses.push_back(fmt::format(
-          "'' index {} using 1:2:3 with yerrorbars pt 7 ps 1.3 lw 1.5 lc rgb '{}' title 'DEM {} "
-          "(mean ± sd)'",
-          i, colour, l.regime));
+      // The regimes are drawn a little apart in rate, so their error bars do not overlap.
+      clauses.push_back(fmt::format("'' index {} using ($1*{}):2:3 with yerrorbars pt 7 ps 1.3 lw "
+                                    "1.5 lc rgb '{}' title 'DEM {} (mean ± sd)'",
+                                    i, l.regime == "overdamped" ? "1.04" : "0.96", colour,
+                                    l.regime));
       if (f.established) {
         const std::size_t m =
             p.add(fmt::format("DEM {} phi_J{}: the rate-zero limit, drawn at the left edge: rate, "
@@ -216,12 +230,12 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
       "set xrange [{}:{}]\n"
       "set xlabel 'strain rate d{{/Symbol e}}/dt t_c  (left edge: rate -> 0)'\n"
       "set grid front lc rgb '#c8c8c8'\n"
-      "set key below vertical maxrows 4 box\n"
+      "set key below vertical maxcols 1 box font ',10'\n"
       "set multiplot layout 1,{} title '{}'\n"
       "{}"
       "unset multiplot\n",
       fs::path(files.script).filename().string(), fs::path(files.picture).filename().string(),
-      700 * n_panels, 650, 700 * n_panels, 650, dat(xlo), dat(xhi), n_panels,
+      700 * n_panels, 800, 700 * n_panels, 800, dat(xlo), dat(xhi), n_panels,
       fmt::format("{{/Symbol d}} = {:.4g}, X_S = {:.4g}, N = {}, {}, {} seed(s)", c.delta, c.xs,
                   c.total(), study.contact, study.seeds.size()),
       panels);
@@ -329,10 +343,11 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
 
   s += "## Figure\n\n![phi_J against the strain rate](rate.png)\n\n"
        "Seed means of phi_J at each DEM rate with their standard deviations over the seeds "
-       "(orange: paper damping, blue: overdamped), the fit (solid: a power law or constant "
-       "with an established limit, dashed: the logarithmic trend where none is), the rate-zero "
-       "limit drawn at the left edge where established, and FIRE on the same disks as a grey "
-       "band of mean ± standard deviation. Data: `rate.dat`; script: `rate.gp`.\n\n";
+       "(orange: paper damping, blue: overdamped; drawn 4 % either side of their rate so the "
+       "bars do not overlap), the fit (solid: a power law or constant with an established "
+       "limit, dashed: the logarithmic trend where none is), the rate-zero limit drawn at the "
+       "left edge where established, and FIRE on the same disks as a grey band of mean ± "
+       "standard deviation. Data: `rate.dat`; script: `rate.gp`.\n\n";
 
   s += "## Per transition and regime\n\n";
   for (const ConvergenceLine& l : a.lines)
