@@ -11,6 +11,14 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt never sees a negative argument here; without errno it inlines to one instruction.
 add_compile_options(-fno-math-errno)
+# The pair loop gains about 15 % from the build machine's instruction set (one
+# rounding instruction for the minimum image, fused multiply-adds). Set
+# -DBIJAM_ARCH= (empty) for a binary that must run on other, older CPUs, e.g. one
+# built on a cluster's login node for compute nodes of another generation.
+set(BIJAM_ARCH "native" CACHE STRING "value of -march= (empty: the compiler's default)")
+if(BIJAM_ARCH)
+  add_compile_options(-march=${BIJAM_ARCH})
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)

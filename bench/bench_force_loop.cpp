@@ -78,9 +78,15 @@ int main(int argc, char** argv) {
       for_each_contact(p, list, [&](const Contact& c) { mean_overlap += c.alpha; });
       mean_overlap /= static_cast<double>(s.contacts > 0 ? s.contacts : 1);
 
+      // The minimisers' kernel, with its scratch kept between calls as they keep it.
+      PairScratch scratch;
       auto t0 = Clock::now();
       for (int r = 0; r < repeats; ++r)
-        sink = sink + elastic_forces(p, list, law, force).energy;
+        sink = sink + std::visit(
+                          [&](const auto& l) {
+                            return elastic_forces_into(p, list, l, force, scratch).energy;
+                          },
+                          law);
       const double loop_s = seconds_since(t0);
 
       // One landscape evaluation also checks the list against the displacements.

@@ -13,6 +13,10 @@ namespace bijam {
 
 namespace {
 
+// The energy per disk, as a fraction of the rigidity threshold, below which a
+// minimisation may stop and call the state unjammed.
+constexpr double unjammed_floor_fraction = 0.5;
+
 void check_settings(const RunRequest& r, const FireSettings& s) {
   if (!(r.phi_init > 0.0 && r.phi_init < r.phi0 && r.phi0 < r.phi_max && r.phi_max < 1.0))
     throw InputError(fmt::format("packing fractions must satisfy 0 < phi_init < phi0 < phi_max < 1 "
@@ -64,7 +68,8 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   p.set("j2_resolution", s.j2_resolution);
   p.set("force_tolerance", s.minimisation.force_tolerance);
   p.set("energy_floor_per_particle",
-        std::max(s.minimisation.energy_floor_per_particle, 1e-4 * r.locator.energy_threshold));
+        std::max(s.minimisation.energy_floor_per_particle,
+                 unjammed_floor_fraction * r.locator.energy_threshold));
   p.set("max_iterations", static_cast<std::int64_t>(s.minimisation.max_iterations));
   p.set("skin", skin);
   p.set("rigidity_criterion", std::string("energy"));
@@ -114,12 +119,14 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
       request.progress(line);
   };
 
-  // A state whose energy has fallen four decades below the rigidity threshold is
-  // unjammed whatever the rest of the descent does, so minimisation stops there:
-  // that saves most of the cost of near-jammed, unjammed states.
+  // A descent whose energy has fallen below the rigidity threshold ends below it
+  // whatever it does next, so the state is unjammed and minimisation stops there:
+  // near phi_J an unjammed packing creeps down towards zero energy for tens of
+  // thousands of steps. Half the threshold leaves room for FIRE's small
+  // non-monotonic excursions.
   MinimiserSettings minimisation = settings.minimisation;
-  minimisation.energy_floor_per_particle =
-      std::max(minimisation.energy_floor_per_particle, 1e-4 * locator.energy_threshold);
+  minimisation.energy_floor_per_particle = std::max(
+      minimisation.energy_floor_per_particle, unjammed_floor_fraction * locator.energy_threshold);
   QuasiStaticDriver driver(packing, law, skin, std::move(minimiser), minimisation, request.network,
                            locator.energy_threshold);
   driver.on_unconverged = [&](double phi, const MinimiserReport& report) {

@@ -8,7 +8,9 @@ EnergyLandscape::EnergyLandscape(Packing& packing, ContactLaw law, double skin)
 ForceSummary EnergyLandscape::evaluate(std::vector<double>& force) {
   list_.update(*packing_);
   ++evaluations_;
-  return elastic_forces(*packing_, list_, law_, force);
+  return std::visit(
+      [&](const auto& law) { return elastic_forces_into(*packing_, list_, law, force, scratch_); },
+      law_);
 }
 
 } // namespace bijam

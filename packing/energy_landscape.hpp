@@ -30,6 +30,7 @@ private:
   Packing* packing_;
   ContactLaw law_;
   NeighbourList list_;
+  PairScratch scratch_;
   std::size_t evaluations_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "packing/contact_law.hpp"
+#include "packing/elastic_force_kernel.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
 
@@ -20,10 +21,13 @@ struct Contact {
   double reff;
 };
 
-// Calls visit(const Contact&) for every overlapping pair of the list. The one
-// pair loop of bijam: forces, energies, damping and contact networks all use it.
+// Calls visit(const Contact&) for every overlapping pair of the list and returns
+// the visitor: the pair loop of DEM forces, contact networks and stiffness bounds,
+// with the same contact test and geometry as elastic_forces_into, the minimisers'
+// SIMD kernel. The visitor is taken and handed back by value so that an
+// accumulator kept in it can live in registers.
 template <class Visit>
-void for_each_contact(const Packing& p, const NeighbourList& list, Visit&& visit) {
+Visit for_each_contact(const Packing& p, const NeighbourList& list, Visit visit) {
   const double box = p.box;
   const double inv_box = 1.0 / box;
   const double* x = p.pos.data();
@@ -39,14 +43,8 @@ void for_each_contact(const Packing& p, const NeighbourList& list, Visit&& visit
     const double inv_d = 1.0 / d;
     visit(Contact{pr.i, pr.j, dx * inv_d, dy * inv_d, d, rsum - d, r[pr.i] * r[pr.j] / rsum});
   }
+  return visit;
 }
-
-struct ForceSummary {
-  double energy = 0.0;      // total elastic energy
-  double virial = 0.0;      // sum over contacts of F_ij |r_ij|
-  std::size_t contacts = 0; // overlapping pairs
-  double max_overlap = 0.0;
-};
 
 // Virial pressure P = sum F_ij |r_ij| / (d A) with d = 2, which equals -dU/dA
 // under affine deformation.
@@ -58,23 +56,8 @@ inline double virial_pressure(const ForceSummary& s, double box) {
 template <class Law>
 ForceSummary elastic_forces(const Packing& p, const NeighbourList& list, const Law& law,
                             std::vector<double>& force) {
-  force.assign(2 * p.size(), 0.0);
-  ForceSummary s;
-  double* f = force.data();
-  for_each_contact(p, list, [&](const Contact& c) {
-    const PairTerms t = law.pair(c.alpha, c.reff);
-    const double fx = t.force * c.nx;
-    const double fy = t.force * c.ny;
-    f[2 * c.i] += fx;
-    f[2 * c.i + 1] += fy;
-    f[2 * c.j] -= fx;
-    f[2 * c.j + 1] -= fy;
-    s.energy += t.energy;
-    s.virial += t.force * c.distance;
-    ++s.contacts;
-    s.max_overlap = c.alpha > s.max_overlap ? c.alpha : s.max_overlap;
-  });
-  return s;
+  PairScratch scratch;
+  return elastic_forces_into(p, list, law, force, scratch);
 }
 
 ForceSummary elastic_forces(const Packing& p, const NeighbourList& list, const ContactLaw& law,
