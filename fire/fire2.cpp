@@ -49,6 +49,52 @@ double Fire2Minimiser::stable_dt_start(EnergyLandscape& landscape) {
   return p_.stable_fraction * 2.0 / std::sqrt(lambda_max) / p_.dt_max_factor;
 }
 
+namespace {
+
+struct StepSums {
+  double power = 0.0; // F . v
+  double force_norm2 = 0.0;
+  double velocity_norm2 = 0.0;
+  double max_force2 = 0.0; // max_i |F_i|^2
+};
+
+// Four partial sums per quantity, so the additions do not wait on one another
+// and the sweep vectorises (one running sum would chain every addition).
+StepSums step_sums(const double* f, const double* v, std::size_t dofs) {
+  constexpr std::size_t lanes = 4;
+  double power[lanes] = {}, f2[lanes] = {}, v2[lanes] = {}, fmax[lanes] = {};
+  const std::size_t disks = dofs / 2;
+  std::size_t i = 0;
+  for (; i + lanes <= disks; i += lanes)
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const std::size_t k = 2 * (i + l);
+      power[l] += f[k] * v[k] + f[k + 1] * v[k + 1];
+      const double fi2 = f[k] * f[k] + f[k + 1] * f[k + 1];
+      f2[l] += fi2;
+      v2[l] += v[k] * v[k] + v[k + 1] * v[k + 1];
+      fmax[l] = fi2 > fmax[l] ? fi2 : fmax[l];
+    }
+  for (; i < disks; ++i) {
+    const std::size_t k = 2 * i;
+    power[0] += f[k] * v[k] + f[k + 1] * v[k + 1];
+    const double fi2 = f[k] * f[k] + f[k + 1] * f[k + 1];
+    f2[0] += fi2;
+    v2[0] += v[k] * v[k] + v[k + 1] * v[k + 1];
+    fmax[0] = fi2 > fmax[0] ? fi2 : fmax[0];
+  }
+  StepSums s;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    s.power += power[l];
+    s.force_norm2 += f2[l];
+    s.velocity_norm2 += v2[l];
+    // A NaN force must not vanish in the maximum: it makes the norm NaN, caught below.
+    s.max_force2 = fmax[l] > s.max_force2 ? fmax[l] : s.max_force2;
+  }
+  return s;
+}
+
+} // namespace
+
 MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const MinimiserSettings& s) {
   Packing& packing = landscape.packing();
   const std::size_t n = packing.size();
@@ -75,16 +121,12 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
     double* v = velocity_.data();
     const double* f = force_.data();
 
-    // Power, |F|^2 and the convergence test in one sweep over the new forces.
-    double power = 0.0;
-    double force_norm2 = 0.0;
-    max_force2 = 0.0;
-    for (std::size_t k = 0; k < dofs; k += 2) {
-      power += f[k] * v[k] + f[k + 1] * v[k + 1];
-      const double fi2 = f[k] * f[k] + f[k + 1] * f[k + 1];
-      force_norm2 += fi2;
-      max_force2 = std::max(max_force2, fi2);
-    }
+    // Power, |F|^2, |v|^2 and the convergence test in one sweep over the new forces.
+    const StepSums sums = step_sums(f, v, dofs);
+    double power = sums.power;
+    const double force_norm2 = sums.force_norm2;
+    double velocity_norm2 = sums.velocity_norm2;
+    max_force2 = sums.max_force2;
 
     if (!std::isfinite(summary.energy) || !std::isfinite(force_norm2)) {
       report.status = fmt::format("stopped: non-finite energy or force after {} steps", step);
@@ -133,18 +175,19 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
         x[k] -= 0.5 * dt * v[k];
         v[k] = 0.0;
       }
+      power = 0.0;
+      velocity_norm2 = 0.0;
     }
 
-    // Semi-implicit Euler with the FIRE mixing applied to the updated velocity.
-    double velocity_norm2 = 0.0;
-    for (std::size_t k = 0; k < dofs; ++k) {
-      v[k] += dt * f[k];
-      velocity_norm2 += v[k] * v[k];
-    }
+    // Semi-implicit Euler with the FIRE mixing applied to the updated velocity
+    // v' = v + dt F, whose norm follows from the sums above without another sweep.
+    const double kicked_norm2 =
+        std::max(0.0, velocity_norm2 + 2.0 * dt * power + dt * dt * force_norm2);
     const double keep = 1.0 - alpha;
-    const double steer = force_norm2 > 0.0 ? alpha * std::sqrt(velocity_norm2 / force_norm2) : 0.0;
+    const double steer = force_norm2 > 0.0 ? alpha * std::sqrt(kicked_norm2 / force_norm2) : 0.0;
     for (std::size_t k = 0; k < dofs; ++k) {
-      v[k] = keep * v[k] + steer * f[k];
+      const double kicked = v[k] + dt * f[k];
+      v[k] = keep * kicked + steer * f[k];
       x[k] += dt * v[k];
     }
 

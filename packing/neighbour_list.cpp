@@ -152,14 +152,18 @@ bool NeighbourList::needs_rebuild(const Packing& p) const {
   const double limit = margin / (2.0 * p.box); // on m, in reduced units
   const double limit2 = limit * limit;
   const std::size_t n = p.size();
+  // Counting the disks that moved too far, rather than stopping at the first,
+  // leaves a loop without exits that the compiler vectorises: the common answer
+  // is "no", which has to look at every disk anyway.
+  const double* x = p.pos.data();
+  const double* x0 = reduced_at_build_.data();
+  std::size_t too_far = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double du = minimum_image(p.pos[2 * i] * inv_box - reduced_at_build_[2 * i], 1.0, 1.0);
-    const double dv =
-        minimum_image(p.pos[2 * i + 1] * inv_box - reduced_at_build_[2 * i + 1], 1.0, 1.0);
-    if (du * du + dv * dv > limit2)
-      return true;
+    const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
+    const double dv = minimum_image(x[2 * i + 1] * inv_box - x0[2 * i + 1], 1.0, 1.0);
+    too_far += du * du + dv * dv > limit2 ? 1 : 0;
   }
-  return false;
+  return too_far > 0;
 }
 
 bool NeighbourList::update(const Packing& p) {
