@@ -97,7 +97,7 @@ void check_two_transitions(BackboneRule rule) {
 
 // Both backends with the default (pruned) backbone. With the paper's Z >= 4 class
 // neither sees n_S (of all disks) reach n_S* = 0.6 by phi_max = 0.95 (seed 1:
-// 0.38 DEM, 0.41 FIRE); test_fire_backend asserts that finding for FIRE.
+// 0.38 DEM, 0.37 FIRE); test_fire_backend asserts that finding for FIRE.
 TEST_CASE("delta = 0.15, X_S = 0.1, N = 1000: two transitions by both backends",
           "[dem][fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);

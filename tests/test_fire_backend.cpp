@@ -133,7 +133,7 @@ TEST_CASE("validation: delta = 0.15, X_S = 0.1 jams twice (default, pruned backb
 
 // The paper's Z >= 4 class counted as the backbone: quasi-static packings sit near
 // isostaticity, where much of the rigid cluster has Z = 3, so n_S (of all disks)
-// stays below n_S* = 0.6 all the way to phi_max = 0.95 (0.39 at seed 1) and only
+// stays below n_S* = 0.6 all the way to phi_max = 0.95 (0.37-0.44, seeds 1-3) and only
 // one transition is found. Asserted, so that a change of this finding is seen.
 TEST_CASE("validation: with the Z >= 4 backbone delta = 0.15, X_S = 0.1 never reaches n_S*",
           "[fire][validation]") {
