@@ -3,6 +3,7 @@
 #include "backbone/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
+#include "sweeps/run_parts.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,13 +11,10 @@
 #include <exception>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <thread>
-#include <unistd.h>
 
 namespace bijam {
 
@@ -30,38 +28,8 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-std::string duration(double s) {
-  if (!(s >= 0.0) || s > 1e8)
-    return "?";
-  const auto t = static_cast<long>(s + 0.5);
-  if (t >= 3600)
-    return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
-  if (t >= 60)
-    return fmt::format("{}m{:02d}s", t / 60, t % 60);
-  return fmt::format("{}s", t);
-}
-
 std::string failure_path(const std::string& part) {
   return part.substr(0, part.size() - 3) + ".failed";
-}
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out)
-      throw InputError(fmt::format("cannot write {}", temp));
-  }
-  fs::rename(temp, path);
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // Seconds per cost unit of each class, learnt from the runs finished this time, so the
@@ -196,8 +164,8 @@ BatchOutcome run_batch(const std::vector<BatchTask>& tasks, const BatchOptions& 
         ++out.ran;
         const double elapsed = seconds_since(start);
         say(fmt::format("{}/{} done, elapsed {}, ETA {}; {} in {} ({})", out.already_done + out.ran,
-                        tasks.size(), duration(elapsed), duration(eta()), task.name, duration(took),
-                        what));
+                        tasks.size(), progress_duration(elapsed), progress_duration(eta()),
+                        task.name, progress_duration(took), what));
       } catch (...) {
         fatal = std::current_exception();
         return;

@@ -3,6 +3,7 @@
 #include "backbone/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/results_table.hpp"
+#include "sweeps/run_parts.hpp"
 #include "sweeps/sweep_file.hpp"
 
 #include <atomic>
@@ -10,12 +11,9 @@
 #include <exception>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <thread>
-#include <unistd.h>
 
 namespace bijam {
 
@@ -32,36 +30,6 @@ std::string part_path(const std::string& dir, std::size_t task) {
 }
 std::string failure_path(const std::string& dir, std::size_t task) {
   return fmt::format("{}/{}.failed", dir, run_group_name(task));
-}
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out)
-      throw InputError(fmt::format("cannot write {}", temp));
-  }
-  fs::rename(temp, path);
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string duration(double s) {
-  if (!(s >= 0.0) || s > 1e8)
-    return "?";
-  const auto t = static_cast<long>(s + 0.5);
-  if (t >= 3600)
-    return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
-  if (t >= 60)
-    return fmt::format("{}m{:02d}s", t / 60, t % 60);
-  return fmt::format("{}s", t);
 }
 
 struct Finished {
@@ -230,11 +198,12 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::size_t remaining = todo.size() - report.ran;
-        say(fmt::format(
-            "sweep: {}/{} done, {} failed, elapsed {}, ETA {}{}", done.size(), tasks.size(),
-            failed_count(), duration(elapsed),
-            duration(elapsed / static_cast<double>(report.ran) * static_cast<double>(remaining)),
-            error.empty() ? "" : fmt::format(" (task {} failed: {})", task.index, error)));
+        say(fmt::format("sweep: {}/{} done, {} failed, elapsed {}, ETA {}{}", done.size(),
+                        tasks.size(), failed_count(), progress_duration(elapsed),
+                        progress_duration(elapsed / static_cast<double>(report.ran) *
+                                          static_cast<double>(remaining)),
+                        error.empty() ? ""
+                                      : fmt::format(" (task {} failed: {})", task.index, error)));
       } catch (...) {
         fatal = std::current_exception();
         return;
@@ -266,7 +235,7 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   say(fmt::format("sweep: ran {} task(s) this time, {} failed in all, {} wall", report.ran,
-                  report.failed, duration(report.wall_seconds)));
+                  report.failed, progress_duration(report.wall_seconds)));
   return report;
 }
 
