@@ -1,5 +1,6 @@
 #include "compare/diagram_report.hpp"
 
+#include "compare/report_folder.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
 #include "packing/version.hpp"
@@ -876,14 +877,6 @@ bool is_previous_report(const fs::path& dir) {
   return in && std::getline(in, line) && line == report_marker;
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out)
-    throw std::runtime_error(fmt::format("cannot write {}", path.string()));
-}
-
 } // namespace
 
 DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOptions& options) {
@@ -904,17 +897,10 @@ DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOpti
 
   const Analysis a = analyse(input, options);
 
-  // Parents that do not exist yet are made, and removed again if the report fails.
-  std::vector<fs::path> made;
-  for (fs::path p = target.parent_path(); !p.empty() && !fs::exists(p); p = p.parent_path())
-    made.push_back(p);
-  const fs::path temp =
-      target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
-  const fs::path old =
-      target.parent_path() / fmt::format(".{}.old-{}", target.filename().string(), ::getpid());
+  // Built in a hidden sibling folder and renamed into place, so a failed report leaves
+  // any earlier one intact.
   DiagramSummary summary;
-  try {
-    fs::create_directories(temp);
+  publish_report_folder(target, [&](const fs::path& temp) {
     const std::string gnuplot_version = check_gnuplot(options.gnuplot, temp);
 
     std::string iso_labels;
@@ -928,29 +914,14 @@ DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOpti
         {"figS3_overlap.gp", figs3_gp()},     {"figS4_furnas.gp", figs4_gp()},
     };
     for (const auto& [name, text] : files)
-      write_text(temp / name, text);
-    write_text(temp / "iso_labels.dat", iso_labels);
+      write_report_file(temp / name, text);
+    write_report_file(temp / "iso_labels.dat", iso_labels);
     for (const Figure& f : figures()) {
       render(options.gnuplot, temp, f);
       summary.figures.push_back(f.png);
     }
-    write_text(temp / "report.md", report_md(input, options, a, gnuplot_version));
-
-    if (fs::exists(target)) {
-      fs::rename(target, old);
-      fs::rename(temp, target);
-      fs::remove_all(old, ec);
-    } else {
-      fs::rename(temp, target);
-    }
-  } catch (...) {
-    fs::remove_all(temp, ec);
-    if (fs::exists(old, ec) && !fs::exists(target, ec))
-      fs::rename(old, target, ec);
-    for (const fs::path& p : made)
-      fs::remove(p, ec);
-    throw;
-  }
+    write_report_file(temp / "report.md", report_md(input, options, a, gnuplot_version));
+  });
 
   summary.folder = target.string();
   summary.interpolation = interpolation_name(a.interpolation);
