@@ -367,11 +367,15 @@ std::string run_file_temp_path(const std::string& path) {
 }
 
 void write_run_file(const std::string& path, const RunResult& result) {
+  write_hdf5_atomically(path, [&](hdf5::File& f) { write_run(f, result); });
+}
+
+void write_hdf5_atomically(const std::string& path, const std::function<void(hdf5::File&)>& fill) {
   const std::string tmp = run_file_temp_path(path);
   try {
     {
       hdf5::File f = hdf5::File::create(tmp);
-      write_run(f, result);
+      fill(f);
       f.close();
     }
     // The rename is only atomic for the data if the data reached the disk first.

@@ -3,6 +3,7 @@
 #include "backbone/run_result.hpp"
 #include "packing/hdf5_file.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -43,6 +44,10 @@ RunResult read_run_file(const std::string& path);
 // path + ".tmp-<pid>": where write_run_file builds the file, exposed so that a
 // signal handler can remove it if the process is killed while writing.
 std::string run_file_temp_path(const std::string& path);
+// Creates run_file_temp_path(path), lets fill write it, syncs it to disk and renames
+// it onto path; on any failure the temporary is removed and path is left as it was.
+// Every bijam HDF5 output (runs, sweeps, convergence studies) is written this way.
+void write_hdf5_atomically(const std::string& path, const std::function<void(hdf5::File&)>& fill);
 
 // Throws InputError unless a file can be created at path (checked by creating and
 // removing the temporary beside it), so a run never starts only to fail at the end.

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <unistd.h>
 
 namespace bijam {
 
@@ -198,73 +197,63 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
                             const std::vector<ConvergenceRun>& runs,
                             const ConvergenceAnalysis& analysis,
                             const ConvergenceOptions& options) {
-  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
-  try {
-    {
-      hdf5::File f = hdf5::File::create(temp);
-      f.set_string("program", result_program);
-      f.set_string("kind", convergence_kind);
-      f.set_int64("schema", convergence_schema);
-      f.set_string("version", version);
-      const Composition& c = study.composition;
-      f.set_double("delta", c.delta);
-      f.set_double("xs_requested", c.xs_requested);
-      f.set_double("xs", c.xs);
-      f.set_double("fn", c.fn);
-      f.set_int64("N", static_cast<std::int64_t>(c.total()));
-      f.set_int64("N_L", static_cast<std::int64_t>(c.n_large));
-      f.set_int64("N_S", static_cast<std::int64_t>(c.n_small));
-      f.set_string("contact", study.contact);
-      std::vector<std::string> seeds, rates;
-      std::vector<std::int64_t> seed_values;
-      for (std::uint64_t s : study.seeds) {
-        seeds.push_back(std::to_string(s));
-        seed_values.push_back(static_cast<std::int64_t>(s));
-      }
-      for (double r : study.rates)
-        rates.push_back(fmt::format("{:g}", r));
-      f.set_string("seeds", joined(seeds, ","));
-      f.set_string("rates", joined(rates, ","));
-      f.set_string("damping", joined(study.dampings, ","));
-      f.set_string("run_arguments", joined(study.run_arguments, " "));
-      f.set_string("command", study.command);
-      f.set_double("tolerance", options.tolerance);
-      f.set_double("dem_resolution", study.dem_resolution);
-      f.set_int64("runs", static_cast<std::int64_t>(analysis.runs));
-      f.set_int64("failed", static_cast<std::int64_t>(analysis.failed));
-      f.set_int64("unconverged", static_cast<std::int64_t>(analysis.unconverged));
-      f.write_int64s("seeds", seed_values);
-      f.write_doubles("rates", study.rates);
-      {
-        hdf5::Group t = f.create_group("table");
-        write_table(t, runs);
-      }
-      {
-        hdf5::Group fits = f.create_group("fits");
-        hdf5::Group verdicts = f.create_group("verdicts");
-        for (const ConvergenceLine& l : analysis.lines) {
-          hdf5::Group g = fits.create_group(convergence_line_name(l));
-          write_fit(g, l);
-          hdf5::Group v = verdicts.create_group(convergence_line_name(l));
-          write_verdict(v, l);
-        }
-      }
-      {
-        hdf5::Group g = f.create_group("runs");
-        for (std::size_t k = 0; k < runs.size(); ++k)
-          if (runs[k].result) {
-            hdf5::Group r = g.create_group(run_group(k));
-            write_run(r, *runs[k].result);
-          }
-      }
-      f.close();
+  write_hdf5_atomically(path, [&](hdf5::File& f) {
+    f.set_string("program", result_program);
+    f.set_string("kind", convergence_kind);
+    f.set_int64("schema", convergence_schema);
+    f.set_string("version", version);
+    const Composition& c = study.composition;
+    f.set_double("delta", c.delta);
+    f.set_double("xs_requested", c.xs_requested);
+    f.set_double("xs", c.xs);
+    f.set_double("fn", c.fn);
+    f.set_int64("N", static_cast<std::int64_t>(c.total()));
+    f.set_int64("N_L", static_cast<std::int64_t>(c.n_large));
+    f.set_int64("N_S", static_cast<std::int64_t>(c.n_small));
+    f.set_string("contact", study.contact);
+    std::vector<std::string> seeds, rates;
+    std::vector<std::int64_t> seed_values;
+    for (std::uint64_t s : study.seeds) {
+      seeds.push_back(std::to_string(s));
+      seed_values.push_back(static_cast<std::int64_t>(s));
     }
-    std::filesystem::rename(temp, path);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    throw;
-  }
+    for (double r : study.rates)
+      rates.push_back(fmt::format("{:g}", r));
+    f.set_string("seeds", joined(seeds, ","));
+    f.set_string("rates", joined(rates, ","));
+    f.set_string("damping", joined(study.dampings, ","));
+    f.set_string("run_arguments", joined(study.run_arguments, " "));
+    f.set_string("command", study.command);
+    f.set_double("tolerance", options.tolerance);
+    f.set_double("dem_resolution", study.dem_resolution);
+    f.set_int64("runs", static_cast<std::int64_t>(analysis.runs));
+    f.set_int64("failed", static_cast<std::int64_t>(analysis.failed));
+    f.set_int64("unconverged", static_cast<std::int64_t>(analysis.unconverged));
+    f.write_int64s("seeds", seed_values);
+    f.write_doubles("rates", study.rates);
+    {
+      hdf5::Group t = f.create_group("table");
+      write_table(t, runs);
+    }
+    {
+      hdf5::Group fits = f.create_group("fits");
+      hdf5::Group verdicts = f.create_group("verdicts");
+      for (const ConvergenceLine& l : analysis.lines) {
+        hdf5::Group g = fits.create_group(convergence_line_name(l));
+        write_fit(g, l);
+        hdf5::Group v = verdicts.create_group(convergence_line_name(l));
+        write_verdict(v, l);
+      }
+    }
+    {
+      hdf5::Group g = f.create_group("runs");
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        if (runs[k].result) {
+          hdf5::Group r = g.create_group(run_group(k));
+          write_run(r, *runs[k].result);
+        }
+    }
+  });
 }
 
 bool is_convergence_file(const std::string& path) {

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fmt/format.h>
-#include <unistd.h>
 
 namespace bijam {
 
@@ -30,40 +29,30 @@ RunResult read_source(const std::string& source) {
 void write_sweep_file(const std::string& path, const SweepHeader& header,
                       const std::vector<TableRow>& rows,
                       const std::vector<std::string>& run_sources) {
-  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
-  try {
-    {
-      hdf5::File f = hdf5::File::create(temp);
-      f.set_string("program", result_program);
-      f.set_string("kind", sweep_kind);
-      f.set_int64("schema", sweep_schema);
-      f.set_string("version", version);
-      f.set_string("grid_text", header.grid_text);
-      f.set_string("grid_hash", header.grid_hash);
-      f.set_string("grid_path", header.grid_path);
-      f.set_string("backend", header.backend);
-      f.set_string("shard", header.shard);
-      f.set_int64("grid_tasks", static_cast<std::int64_t>(header.grid_tasks));
-      f.set_int64("rows", static_cast<std::int64_t>(rows.size()));
-      hdf5::Group table = f.create_group("table");
-      write_table(table, rows);
-      if (!run_sources.empty()) {
-        hdf5::Group runs = f.create_group("runs");
-        for (std::size_t k = 0; k < rows.size() && k < run_sources.size(); ++k) {
-          if (run_sources[k].empty())
-            continue;
-          hdf5::Group g = runs.create_group(run_group_name(rows[k].task));
-          write_run(g, read_source(run_sources[k]));
-        }
+  write_hdf5_atomically(path, [&](hdf5::File& f) {
+    f.set_string("program", result_program);
+    f.set_string("kind", sweep_kind);
+    f.set_int64("schema", sweep_schema);
+    f.set_string("version", version);
+    f.set_string("grid_text", header.grid_text);
+    f.set_string("grid_hash", header.grid_hash);
+    f.set_string("grid_path", header.grid_path);
+    f.set_string("backend", header.backend);
+    f.set_string("shard", header.shard);
+    f.set_int64("grid_tasks", static_cast<std::int64_t>(header.grid_tasks));
+    f.set_int64("rows", static_cast<std::int64_t>(rows.size()));
+    hdf5::Group table = f.create_group("table");
+    write_table(table, rows);
+    if (!run_sources.empty()) {
+      hdf5::Group runs = f.create_group("runs");
+      for (std::size_t k = 0; k < rows.size() && k < run_sources.size(); ++k) {
+        if (run_sources[k].empty())
+          continue;
+        hdf5::Group g = runs.create_group(run_group_name(rows[k].task));
+        write_run(g, read_source(run_sources[k]));
       }
-      f.close();
     }
-    std::filesystem::rename(temp, path);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    throw;
-  }
+  });
 }
 
 bool is_sweep_file(const std::string& path) {
