@@ -173,6 +173,18 @@ RunOptions::RunOptions(CLI::App& cmd) {
 
   std::string minimiser_help = "energy minimiser: " + joined(minimiser_names());
   fire_only_ = {
+      cmd.add_option("--protocol", protocol_,
+                     "decompress (the paper's: compress to --phi-max, phi_J on decompression) "
+                     "or quench (O'Hern et al. 2003: random start at --phi0, the current state "
+                     "compressed or decompressed in steps halved at every jammed/unjammed "
+                     "switch)")
+          ->capture_default_str()
+          ->group(fire_group),
+      cmd.add_option("--above-points", above_points_,
+                     "after locating the transitions, minimise this many states at log-spaced "
+                     "dphi in [1e-6, 1e-1] above each (traces above_J1, above_J2), 0 to 1000")
+          ->capture_default_str()
+          ->group(fire_group),
       cmd.add_option("--minimiser", fire.minimiser, minimiser_help)
           ->capture_default_str()
           ->group(fire_group),
@@ -378,6 +390,10 @@ RunSpec RunOptions::spec() const {
     if (persistence_opt_->count() > 0)
       rq.locator.persistence = static_cast<std::size_t>(persistence_);
     FireSettings& f = s.fire;
+    f.protocol = fire_protocol_from_name(protocol_);
+    if (above_points_ < 0 || above_points_ > 1000)
+      bad(fmt::format("--above-points = {} must lie in [0, 1000]", above_points_));
+    f.above_points = static_cast<std::size_t>(above_points_);
     if (!(f.minimisation.force_tolerance > 0.0))
       bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
     if (max_iterations_ < 1)

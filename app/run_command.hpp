@@ -35,6 +35,8 @@ private:
   std::string seed_;
   std::string backbone_ = "pruned";
   std::string damping_ = "paper";
+  std::string protocol_ = "decompress";
+  std::int64_t above_points_ = 0;
   std::string ns_fraction_;
   std::int64_t max_iterations_ = 0;
   std::int64_t persistence_ = 0;

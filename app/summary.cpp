@@ -36,7 +36,10 @@ std::string human_summary(const RunResult& r, const std::string& output) {
     out += "no transition: the packing never jammed on the decompression branch\n";
   } else {
     out += t.count == 2 ? "two transitions" : "one transition";
-    out += " (decompression branch):\n";
+    const ParameterValue* protocol = r.parameters.find("protocol");
+    const bool quench = protocol && std::holds_alternative<std::string>(*protocol) &&
+                        std::get<std::string>(*protocol) == "quench";
+    out += quench ? " (quench protocol):\n" : " (decompression branch):\n";
     out += state_line("phi_J1", t.phi_j1, r.state_j1);
     if (t.count == 2 && t.phi_j2)
       out += state_line("phi_J2", *t.phi_j2, r.state_j2);

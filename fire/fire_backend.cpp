@@ -1,6 +1,9 @@
 #include "fire/fire_backend.hpp"
 
 #include "fire/quasistatic.hpp"
+#include "fire/quench_protocol.hpp"
+#include "fire/response_curve.hpp"
+#include "fire/second_transition.hpp"
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
 
@@ -27,6 +30,15 @@ void check_settings(const RunRequest& r, const FireSettings& s) {
         fmt::format("phi step = {} must be positive and at most phi_max - phi0", s.phi_step));
   if (!(s.j1_resolution > 0.0) || !(s.j2_resolution > 0.0))
     throw InputError("the phi_J1 and phi_J2 resolutions must be positive");
+  if (!(s.quench_step > 0.0 && s.quench_step < 1.0) || s.quench_max_steps < 1)
+    throw InputError(fmt::format("quench step = {} must lie in (0, 1) and the quench may take at "
+                                 "least one step",
+                                 s.quench_step));
+  if (s.above_points > 0 &&
+      !(s.above_min > 0.0 && s.above_min <= s.above_max && s.above_max <= 0.2))
+    throw InputError(fmt::format("dphi range above the transitions [{}, {}] must satisfy 0 < min "
+                                 "<= max <= 0.2",
+                                 s.above_min, s.above_max));
   if (!(s.minimisation.force_tolerance > 0.0))
     throw InputError(
         fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
@@ -43,20 +55,11 @@ double law_constant(const ContactLaw& law) {
       law);
 }
 
-// The next-lower state below `index` on a branch sorted by decreasing phi.
-std::size_t next_lower(const Trace& t, std::size_t index) {
-  std::size_t best = index;
-  for (std::size_t k = 0; k < t.states.size(); ++k)
-    if (t.states[k].phi < t.states[index].phi &&
-        (best == index || t.states[k].phi > t.states[best].phi))
-      best = k;
-  return best;
-}
-
 void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& s,
                        const ContactLaw& law, double skin) {
   Parameters& p = out.parameters;
   p.set("backend", std::string("fire"));
+  p.set("protocol", std::string(fire_protocol_name(s.protocol)));
   p.set("contact", out.contact);
   p.set(out.contact == "hertz" ? "E_star" : "k", law_constant(law));
   p.set("minimiser", s.minimiser);
@@ -66,6 +69,15 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   p.set("phi_step", s.phi_step);
   p.set("j1_resolution", s.j1_resolution);
   p.set("j2_resolution", s.j2_resolution);
+  if (s.protocol == FireProtocol::Quench) {
+    p.set("quench_step", s.quench_step);
+    p.set("quench_max_steps", static_cast<std::int64_t>(s.quench_max_steps));
+  }
+  p.set("above_points", static_cast<std::int64_t>(s.above_points));
+  if (s.above_points > 0) {
+    p.set("above_min", s.above_min);
+    p.set("above_max", s.above_max);
+  }
   p.set("force_tolerance", s.minimisation.force_tolerance);
   p.set("energy_floor_per_particle",
         std::max(s.minimisation.energy_floor_per_particle,
@@ -77,6 +89,18 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
 }
 
 } // namespace
+
+const char* fire_protocol_name(FireProtocol p) {
+  return p == FireProtocol::Quench ? "quench" : "decompress";
+}
+
+FireProtocol fire_protocol_from_name(const std::string& name) {
+  if (name == "decompress")
+    return FireProtocol::Decompress;
+  if (name == "quench")
+    return FireProtocol::Quench;
+  throw InputError(fmt::format("unknown protocol '{}': allowed are decompress, quench", name));
+}
 
 RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   check_settings(request, settings);
@@ -111,9 +135,6 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   LocatorOptions locator = request.locator;
   locator.criterion = RigidityCriterion::Energy;
   auto rigid = [&](const StateObservables& s) { return is_rigid(s, locator); };
-  auto small_jammed = [&](const StateObservables& s) {
-    return rigid(s) && small_fraction_for_threshold(s, locator) >= locator.ns_threshold;
-  };
   auto say = [&](const std::string& line) {
     if (request.progress)
       request.progress(line);
@@ -135,88 +156,143 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
                     phi, report.status, report.energy / static_cast<double>(packing.size()),
                     report.max_force));
   };
-  driver.relax_at(request.phi_init);
-  const StateObservables start_state = driver.relax_at(request.phi0);
-
-  RecordedBranch compression{Trace{"compression", {}}, {}, {}};
-  compression.add(start_state, packing);
-  const double step = settings.phi_step;
-  const auto steps = static_cast<int>(std::ceil((request.phi_max - request.phi0) / step - 1e-9));
-  for (int k = 1; k <= steps; ++k) {
-    const double phi = std::min(request.phi0 + k * step, request.phi_max);
-    compression.add(driver.relax_at(phi), packing);
-    if (k % 10 == 0 || k == steps)
-      say(fmt::format("fire: compression phi = {:.4f}, E/N = {:.3e}", phi,
-                      compression.trace.states.back().energy_per_particle));
-  }
-
-  if (decompression_minimiser)
-    driver.use_minimiser(std::move(decompression_minimiser));
-  RecordedBranch decompression{Trace{"decompression", {}}, {}, {}};
-  decompression.add(compression.trace.states.back(), packing);
-  for (int k = steps - 1; k >= 0; --k) {
-    const double phi = request.phi0 + k * step;
-    decompression.add(driver.relax_at(phi), packing);
-    if (k % 10 == 0)
-      say(fmt::format("fire: decompression phi = {:.4f}, E/N = {:.3e}", phi,
-                      decompression.trace.states.back().energy_per_particle));
-  }
-
-  // Refine phi_J1: bisection between the lowest jammed state of the branch and
-  // the first unjammed one below it.
-  Transitions coarse = locate_transitions(decompression.trace, locator);
-  if (coarse.count > 0) {
-    const std::size_t below = next_lower(decompression.trace, coarse.index_j1);
-    if (below != coarse.index_j1) {
-      say(fmt::format("fire: bisecting phi_J1 in [{:.5f}, {:.5f}]",
-                      decompression.trace.states[below].phi, coarse.phi_j1));
-      driver.bisect(decompression, coarse.index_j1, decompression.trace.states[below].phi,
-                    settings.j1_resolution, rigid);
+  // The branches the transitions were located on, as (branch, index into it).
+  std::vector<RecordedBranch> branches;
+  std::size_t branch_j1 = 0, branch_j2 = 0;
+  if (settings.protocol == FireProtocol::Quench) {
+    // Uniform random positions rescaled affinely are uniform random at phi0: the
+    // infinite-temperature quench of O'Hern et al., minimised where it starts.
+    RecordedBranch walk{Trace{"quench", {}}, {}, {}};
+    walk.add(driver.relax_at(request.phi0), packing);
+    QuenchSteps qs;
+    qs.first_step = settings.quench_step;
+    qs.resolution = settings.j1_resolution;
+    qs.phi_low = request.phi_init;
+    qs.phi_high = request.phi_max;
+    qs.max_steps = settings.quench_max_steps;
+    say(fmt::format("fire: quench from phi = {:.4f}", request.phi0));
+    const QuenchBracket bracket = quench_bracket(driver, walk, qs, rigid);
+    say(fmt::format("fire: quench {}", bracket.stop_reason));
+    branches.push_back(std::move(walk));
+    if (bracket.bracketed) {
+      out.transitions.count = 1;
+      out.transitions.phi_j1 = bracket.phi_j();
+      out.transitions.index_j1 = *bracket.index_jammed;
+      // The second transition: quasi-static compression of the J1 state to phi_max,
+      // then the decompression protocol's n_S rule and bisection on that branch.
+      RecordedBranch up{Trace{"compression", {}}, {}, {}};
+      driver.restore(branches[0], out.transitions.index_j1);
+      up.add(branches[0].trace.states[out.transitions.index_j1], packing);
+      const double phi_j1_state = branches[0].trace.states[out.transitions.index_j1].phi;
+      for (int k = 1;; ++k) {
+        const double phi = std::min(phi_j1_state + k * settings.phi_step, request.phi_max);
+        up.add(driver.relax_at(phi), packing);
+        if (phi >= request.phi_max)
+          break;
+      }
+      if (request.composition.n_small > 0)
+        refine_second_transition(driver, up, locator, settings.j2_resolution, say);
+      const Transitions upper = locate_transitions(up.trace, locator);
+      if (upper.index_j2) {
+        out.transitions.count = 2;
+        out.transitions.phi_j2 = upper.phi_j2;
+        out.transitions.index_j2 = upper.index_j2;
+        branch_j2 = 1;
+      }
+      branches.push_back(std::move(up));
+    } else {
+      out.warnings.push_back("the quench did not bracket phi_J: " + bracket.stop_reason);
     }
-  }
-  // Refine phi_J2 where n_S crosses n_S* above phi_J1.
-  coarse = locate_transitions(decompression.trace, locator);
-  if (coarse.count > 0 && request.composition.n_small > 0) {
-    LocatorOptions any_gap = locator;
-    any_gap.min_gap = 0.0;
-    any_gap.min_rise = 0.0;
-    const Transitions candidate = locate_transitions(decompression.trace, any_gap);
-    if (candidate.index_j2) {
-      const std::size_t upper = *candidate.index_j2;
-      const std::size_t below = next_lower(decompression.trace, upper);
-      if (below != upper && decompression.trace.states[below].phi >= coarse.phi_j1) {
-        say(fmt::format("fire: bisecting phi_J2 in [{:.5f}, {:.5f}]",
-                        decompression.trace.states[below].phi, *candidate.phi_j2));
-        driver.bisect(decompression, upper, decompression.trace.states[below].phi,
-                      settings.j2_resolution, small_jammed);
+  } else {
+    driver.relax_at(request.phi_init);
+    const StateObservables start_state = driver.relax_at(request.phi0);
+
+    RecordedBranch compression{Trace{"compression", {}}, {}, {}};
+    compression.add(start_state, packing);
+    const double step = settings.phi_step;
+    const auto steps = static_cast<int>(std::ceil((request.phi_max - request.phi0) / step - 1e-9));
+    for (int k = 1; k <= steps; ++k) {
+      const double phi = std::min(request.phi0 + k * step, request.phi_max);
+      compression.add(driver.relax_at(phi), packing);
+      if (k % 10 == 0 || k == steps)
+        say(fmt::format("fire: compression phi = {:.4f}, E/N = {:.3e}", phi,
+                        compression.trace.states.back().energy_per_particle));
+    }
+
+    if (decompression_minimiser)
+      driver.use_minimiser(std::move(decompression_minimiser));
+    RecordedBranch decompression{Trace{"decompression", {}}, {}, {}};
+    decompression.add(compression.trace.states.back(), packing);
+    for (int k = steps - 1; k >= 0; --k) {
+      const double phi = request.phi0 + k * step;
+      decompression.add(driver.relax_at(phi), packing);
+      if (k % 10 == 0)
+        say(fmt::format("fire: decompression phi = {:.4f}, E/N = {:.3e}", phi,
+                        decompression.trace.states.back().energy_per_particle));
+    }
+
+    // Refine phi_J1: bisection between the lowest jammed state of the branch and
+    // the first unjammed one below it.
+    const Transitions coarse = locate_transitions(decompression.trace, locator);
+    if (coarse.count > 0) {
+      const std::size_t below = next_lower(decompression.trace, coarse.index_j1);
+      if (below != coarse.index_j1) {
+        say(fmt::format("fire: bisecting phi_J1 in [{:.5f}, {:.5f}]",
+                        decompression.trace.states[below].phi, coarse.phi_j1));
+        driver.bisect(decompression, coarse.index_j1, decompression.trace.states[below].phi,
+                      settings.j1_resolution, rigid);
       }
     }
+    // Refine phi_J2 where n_S crosses n_S* above phi_J1.
+    if (request.composition.n_small > 0)
+      refine_second_transition(driver, decompression, locator, settings.j2_resolution, say);
+
+    out.transitions = locate_transitions(decompression.trace, locator);
+    branches.push_back(std::move(compression));
+    branches.push_back(std::move(decompression));
+    branch_j1 = branch_j2 = 1;
+    if (out.transitions.count == 0)
+      out.warnings.push_back("the packing never jammed on the decompression branch");
   }
 
-  out.transitions = locate_transitions(decompression.trace, locator);
-  auto capture = [&](std::size_t index) {
-    driver.restore(decompression, index);
+  auto capture = [&](const RecordedBranch& branch, std::size_t index) {
+    driver.restore(branch, index);
     NeighbourList list(skin);
     list.build(packing);
     FullState s = capture_state(packing, list, law, request.network);
-    s.observables.converged = decompression.trace.states[index].converged;
+    s.observables.converged = branch.trace.states[index].converged;
     return s;
   };
   if (out.transitions.count > 0)
-    out.state_j1 = capture(out.transitions.index_j1);
+    out.state_j1 = capture(branches[branch_j1], out.transitions.index_j1);
   if (out.transitions.index_j2)
-    out.state_j2 = capture(*out.transitions.index_j2);
+    out.state_j2 = capture(branches[branch_j2], *out.transitions.index_j2);
 
-  out.traces.push_back(std::move(compression.trace));
-  out.traces.push_back(std::move(decompression.trace));
+  std::vector<Trace> responses;
+  if (settings.above_points > 0) {
+    const std::vector<double> dphis =
+        log_spaced(settings.above_min, settings.above_max, settings.above_points);
+    say(fmt::format("fire: {} minimisations above each transition", dphis.size()));
+    if (out.transitions.count > 0)
+      responses.push_back(response_above(driver, branches[branch_j1], out.transitions.index_j1,
+                                         dphis, "above_J1", request.network));
+    if (out.transitions.index_j2) {
+      Trace small{"above_J2_small", {}};
+      responses.push_back(response_above(driver, branches[branch_j2], *out.transitions.index_j2,
+                                         dphis, "above_J2", request.network, &small));
+      responses.push_back(std::move(small));
+    }
+  }
+  for (RecordedBranch& b : branches)
+    out.traces.push_back(std::move(b.trace));
+  for (Trace& t : responses)
+    out.traces.push_back(std::move(t));
   out.minimisations = driver.minimisations();
   out.force_evaluations = driver.landscape().evaluations();
   out.converged = driver.unconverged() == 0;
   if (!out.converged)
     out.warnings.push_back(fmt::format("{} of {} minimisations did not converge",
                                        driver.unconverged(), driver.minimisations()));
-  if (out.transitions.count == 0)
-    out.warnings.push_back("the packing never jammed on the decompression branch");
   out.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
