@@ -47,14 +47,21 @@ endfunction()
 
 configure_file(packing/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/packing/version.hpp)
 
-bijam_library(packing Eigen3::Eigen fmt::fmt hdf5::hdf5)
+# The link lines are the include graph (tests/test_layering.cpp checks every
+# #include against them): a folder includes only what it links, directly or
+# through the folders it links.
+bijam_library(packing Eigen3::Eigen fmt::fmt)
 target_include_directories(bijam_packing PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(bijam_packing PUBLIC H5_USE_110_API)
 bijam_library(backbone bijam_packing)
+bijam_library(io bijam_backbone)
+# hdf5.h is included by io's own sources only (hdf5_file.hpp keeps it out).
+target_link_libraries(bijam_io PRIVATE hdf5::hdf5)
+target_compile_definitions(bijam_io PRIVATE H5_USE_110_API)
 bijam_library(fire bijam_backbone NLopt::nlopt)
 bijam_library(dem bijam_backbone)
-bijam_library(sweeps bijam_fire bijam_dem tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-bijam_library(compare bijam_fire bijam_dem GSL::gsl)
+bijam_library(sweeps bijam_io bijam_fire bijam_dem tomlplusplus::tomlplusplus
+              nlohmann_json::nlohmann_json)
+bijam_library(compare bijam_sweeps bijam_io GSL::gsl)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(bijam ${app_sources})

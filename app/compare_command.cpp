@@ -1,11 +1,11 @@
 #include "app/compare_command.hpp"
 
-#include "backbone/run_record.hpp"
 #include "compare/convergence_file.hpp"
 #include "compare/crosscheck.hpp"
 #include "compare/crosscheck_report.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
+#include "io/run_record.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"

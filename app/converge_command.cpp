@@ -1,12 +1,13 @@
 #include "app/converge_command.hpp"
 
 #include "app/run_command.hpp"
-#include "backbone/run_record.hpp"
 #include "compare/convergence.hpp"
 #include "compare/convergence_file.hpp"
 #include "compare/convergence_report.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/batch_runner.hpp"
 

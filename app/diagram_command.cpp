@@ -1,8 +1,8 @@
 #include "app/diagram_command.hpp"
 
 #include "compare/diagram_report.hpp"
+#include "io/hdf5_file.hpp"
 #include "packing/error.hpp"
-#include "packing/hdf5_file.hpp"
 #include "sweeps/grid.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/table_average.hpp"

@@ -1,7 +1,8 @@
 #include "app/export_command.hpp"
 
-#include "backbone/run_record.hpp"
-#include "packing/configuration_io.hpp"
+#include "io/atomic_file.hpp"
+#include "io/configuration_io.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 
 #include <fmt/format.h>

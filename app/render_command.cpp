@@ -1,8 +1,9 @@
 #include "app/render_command.hpp"
 
 #include "app/export_command.hpp"
-#include "backbone/run_record.hpp"
 #include "compare/render.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 
 #include <fmt/format.h>

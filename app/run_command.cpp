@@ -1,10 +1,11 @@
 #include "app/run_command.hpp"
 
 #include "app/summary.hpp"
-#include "backbone/run_record.hpp"
 #include "fire/minimiser.hpp"
+#include "io/atomic_file.hpp"
+#include "io/configuration_io.hpp"
+#include "io/run_record.hpp"
 #include "packing/composition.hpp"
-#include "packing/configuration_io.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/error.hpp"
 
@@ -50,7 +51,7 @@ extern "C" void on_signal(int sig) {
 // Nothing reaches `output` before the run has finished (write_run_file builds a
 // temporary and renames it), so a signal only has the temporary to clean up.
 void guard_output(const std::string& output) {
-  const std::string tmp = output.empty() ? std::string() : run_file_temp_path(output);
+  const std::string tmp = output.empty() ? std::string() : temporary_path(output);
   if (tmp.size() >= sizeof pending_temp)
     bad(fmt::format("the output path is too long ({} characters)", output.size()));
   std::memcpy(pending_temp, tmp.c_str(), tmp.size() + 1);

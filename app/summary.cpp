@@ -1,6 +1,6 @@
 #include "app/summary.hpp"
 
-#include "backbone/run_record.hpp"
+#include "io/run_record.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "backbone/run_record.hpp"
 #include "backbone/run_result.hpp"
 #include "compare/rate_fit.hpp"
 #include "compare/seed_stat.hpp"
+#include "io/run_record.hpp"
 #include "packing/composition.hpp"
 
 #include <cstddef>

@@ -1,5 +1,6 @@
 #include "compare/render.hpp"
 
+#include "io/atomic_file.hpp"
 #include "packing/error.hpp"
 
 #include <algorithm>
@@ -93,26 +94,6 @@ std::string script_head(const FigureFiles& files, const std::string& what, int w
                      "set output outfile\n",
                      comment(what), base_name(files.data), base_name(files.script),
                      single_quoted(base_name(files.picture)), width, height, width, height);
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = fmt::format("{}.tmp-{}", path, static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(fmt::format("cannot write '{}'", path));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
 }
 
 struct Process {
@@ -416,46 +397,34 @@ void render_figure(const Figure& figure, const FigureFiles& files) {
   fs::path folder = fs::path(files.picture).parent_path();
   if (folder.empty())
     folder = ".";
-  const std::string tmp_picture =
-      fmt::format("{}.tmp-{}", base_name(files.picture), static_cast<long>(::getpid()));
-  const fs::path tmp_path = folder / tmp_picture;
-  auto remove_all = [&] {
+  auto remove_inputs = [&] {
     std::error_code ec;
-    for (const fs::path& f : {fs::path(files.data), fs::path(files.script), tmp_path})
+    for (const fs::path& f : {fs::path(files.data), fs::path(files.script)})
       fs::remove(f, ec);
   };
 
-  write_text_file(files.data, figure.data);
+  write_text_atomically(files.data, figure.data);
   try {
-    write_text_file(files.script, figure.script);
+    write_text_atomically(files.script, figure.script);
+    // gnuplot draws into the temporary, so a failed drawing never reaches the picture.
+    write_atomically(files.picture, [&](const std::string& tmp) {
+      const Process p = run_process(
+          gnuplot, {"-e", "outfile = " + single_quoted(base_name(tmp)), base_name(files.script)},
+          folder.string());
+      if (p.status != 0) {
+        const std::string why = last_line(p.err);
+        throw std::runtime_error(fmt::format("gnuplot failed (exit status {}) drawing {}{}{}",
+                                             p.status, files.picture, why.empty() ? "" : ": ",
+                                             why));
+      }
+      std::error_code ec;
+      if (!fs::is_regular_file(tmp, ec) || fs::file_size(tmp, ec) == 0 || !is_png(tmp))
+        throw std::runtime_error(
+            fmt::format("gnuplot exited 0 but left no PNG for {}", files.picture));
+    });
   } catch (...) {
-    remove_all();
+    remove_inputs();
     throw;
-  }
-  Process p;
-  try {
-    p = run_process(gnuplot,
-                    {"-e", "outfile = " + single_quoted(tmp_picture), base_name(files.script)},
-                    folder.string());
-  } catch (...) {
-    remove_all();
-    throw;
-  }
-  std::error_code ec;
-  if (p.status != 0) {
-    remove_all();
-    const std::string why = last_line(p.err);
-    throw std::runtime_error(fmt::format("gnuplot failed (exit status {}) drawing {}{}{}", p.status,
-                                         files.picture, why.empty() ? "" : ": ", why));
-  }
-  if (!fs::is_regular_file(tmp_path, ec) || fs::file_size(tmp_path, ec) == 0 || !is_png(tmp_path)) {
-    remove_all();
-    throw std::runtime_error(fmt::format("gnuplot exited 0 but left no PNG for {}", files.picture));
-  }
-  fs::rename(tmp_path, files.picture, ec);
-  if (ec) {
-    remove_all();
-    throw InputError(fmt::format("cannot write '{}': {}", files.picture, ec.message()));
   }
 }
 

@@ -1,6 +1,7 @@
 #include "packing/composition.hpp"
 
 #include "packing/error.hpp"
+#include "packing/packing.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -62,6 +63,39 @@ Composition composition_from_fn(double delta, double fn, std::size_t n) {
     throw InputError(fmt::format("f_n = {} is outside [0, 1]", fn));
   const auto n_small = static_cast<std::size_t>(std::llround(fn * static_cast<double>(n)));
   return from_small_count(delta, xs_from_fn(fn, delta), n_small, n, fn > 0.0 && fn < 1.0);
+}
+
+Composition composition_of(const Packing& p) {
+  Composition c;
+  double r_large = 0.0, r_small = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool large = p.species[i] == Species::Large;
+    double& r = large ? r_large : r_small;
+    std::size_t& count = large ? c.n_large : c.n_small;
+    if (count == 0)
+      r = p.radius[i];
+    else if (std::abs(p.radius[i] - r) > 1e-12 * r)
+      throw InputError(fmt::format("disk {} has radius {}, another {} disk {}: a species has one "
+                                   "size",
+                                   i, p.radius[i], large ? "large" : "small", r));
+    ++count;
+  }
+  if (c.n_large == 0)
+    throw InputError("the packing holds no large disks");
+  if (std::abs(r_large - 0.5) > 1e-12)
+    throw InputError(fmt::format("the large radius is {}, not 1/2: lengths are not in units of "
+                                 "the large diameter",
+                                 r_large));
+  c.delta = c.n_small > 0 ? r_small / r_large : 1.0;
+  if (!(c.delta > 0.0 && c.delta <= 1.0))
+    throw InputError(
+        fmt::format("small disks of radius {} are not smaller than the large ones", r_small));
+  const double d2 = c.delta * c.delta;
+  const double nl = static_cast<double>(c.n_large), ns = static_cast<double>(c.n_small);
+  c.xs = ns * d2 / (nl + ns * d2);
+  c.fn = ns / (nl + ns);
+  c.xs_requested = c.xs;
+  return c;
 }
 
 } // namespace bijam

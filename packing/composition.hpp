@@ -4,6 +4,8 @@
 
 namespace bijam {
 
+struct Packing;
+
 // Species counts and radii of a bidisperse packing. Lengths are in units of the
 // large-disk diameter, so r_L = 1/2 and r_S = delta/2.
 struct Composition {
@@ -28,5 +30,10 @@ double fn_from_xs(double xs, double delta);
 // 0 < X_S < 1 asks for.
 Composition composition_from_xs(double delta, double xs, std::size_t n);
 Composition composition_from_fn(double delta, double fn, std::size_t n);
+
+// Species counts and delta of a packing from its disks, X_S and f_n realised
+// (and requested, as there was no other request). Throws InputError if the
+// disks of one species differ in radius or a species is larger than Large.
+Composition composition_of(const Packing& p);
 
 } // namespace bijam

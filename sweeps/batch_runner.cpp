@@ -1,6 +1,7 @@
 #include "sweeps/batch_runner.hpp"
 
-#include "backbone/run_record.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
 #include "sweeps/run_parts.hpp"

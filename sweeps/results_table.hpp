@@ -1,8 +1,8 @@
 #pragma once
 
-#include "backbone/run_record.hpp"
 #include "backbone/run_result.hpp"
-#include "packing/hdf5_file.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/run_record.hpp"
 #include "sweeps/grid.hpp"
 
 #include <string>

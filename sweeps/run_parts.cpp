@@ -1,27 +1,10 @@
 #include "sweeps/run_parts.hpp"
 
-#include "packing/error.hpp"
-
-#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace bijam {
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-  // The pid keeps two processes resuming the same parts from sharing a temporary.
-  const std::string temp = fmt::format("{}.tmp-{}", path, ::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out)
-      throw InputError(fmt::format("cannot write {}", temp));
-  }
-  std::filesystem::rename(temp, path);
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -3,14 +3,11 @@
 #include <string>
 
 // Helpers shared by the two runners that keep one part file per finished run
-// (sweep_runner for grids, batch_runner for other batches), so that both write,
-// read back and report their parts in exactly the same way.
+// (sweep_runner for grids, batch_runner for other batches), so that both read
+// back and report their parts in exactly the same way; they write them with
+// write_text_atomically (io/atomic_file.hpp), whose ".tmp-<pid>" leftovers of a
+// kill mid-write they remove.
 namespace bijam {
-
-// Writes `text` to a temporary beside `path` and renames it over `path`, so a kill
-// mid-write leaves a ".tmp-<pid>" leftover (which the runners remove) rather than a
-// truncated part that would be taken for a finished run.
-void write_text_atomically(const std::string& path, const std::string& text);
 
 // The whole file as it is; empty if it cannot be read.
 std::string read_text(const std::string& path);

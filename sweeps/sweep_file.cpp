@@ -1,6 +1,6 @@
 #include "sweeps/sweep_file.hpp"
 
-#include "backbone/run_record.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "packing/version.hpp"
 

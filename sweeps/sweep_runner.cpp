@@ -1,6 +1,7 @@
 #include "sweeps/sweep_runner.hpp"
 
-#include "backbone/run_record.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/results_table.hpp"
 #include "sweeps/run_parts.hpp"

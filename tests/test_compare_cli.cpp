@@ -2,7 +2,7 @@
 // single run file, planted sweeps whose differences are known, and refusals (no common
 // point, files that are not bijam results or of another schema) that leave no folder.
 #include "cli_support.hpp"
-#include "packing/hdf5_file.hpp"
+#include "io/hdf5_file.hpp"
 #include "sweeps/sweep_file.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
+#include "io/configuration_io.hpp"
 #include "packing/composition.hpp"
-#include "packing/configuration_io.hpp"
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
 

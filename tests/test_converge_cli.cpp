@@ -2,7 +2,7 @@
 // report and verdicts; a resume reuses every finished run; bad input is refused before any
 // run, with one line and nothing written.
 #include "cli_support.hpp"
-#include "packing/hdf5_file.hpp"
+#include "io/hdf5_file.hpp"
 
 #include <catch2/catch.hpp>
 

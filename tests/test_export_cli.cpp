@@ -1,8 +1,8 @@
 // bijam export, bijam render and bijam run --init, driven through the built
 // executable: exit status, stderr, and what is (not) left on disk.
 
-#include "backbone/run_record.hpp"
-#include "packing/configuration_io.hpp"
+#include "io/configuration_io.hpp"
+#include "io/run_record.hpp"
 
 #include "tests/cli_support.hpp"
 

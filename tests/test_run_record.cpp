@@ -1,6 +1,7 @@
-#include "backbone/run_record.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
-#include "packing/hdf5_file.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -205,7 +206,7 @@ TEST_CASE("a run result survives a round trip through its HDF5 file exactly", "[
   const RunResult original = synthetic_result();
   write_run_file(path, original);
   REQUIRE(fs::exists(path));
-  CHECK_FALSE(fs::exists(run_file_temp_path(path)));
+  CHECK_FALSE(fs::exists(temporary_path(path)));
   const RunResult back = read_run_file(path);
   require_equal(original, back);
 
@@ -341,7 +342,7 @@ TEST_CASE("a failing write leaves no file behind", "[run_record]") {
     const std::string path = dir.file("no/such/dir/run.h5");
     CHECK_THROWS(write_run_file(path, synthetic_result()));
     CHECK_FALSE(fs::exists(path));
-    CHECK_FALSE(fs::exists(run_file_temp_path(path)));
+    CHECK_FALSE(fs::exists(temporary_path(path)));
     CHECK_THROWS_AS(check_output_writable(path), InputError);
   }
 
@@ -376,7 +377,7 @@ TEST_CASE("a failing write leaves no file behind", "[run_record]") {
     RunResult bad = synthetic_result();
     bad.traces.push_back(Trace{"a/b", {}}); // not a storable branch name
     CHECK_THROWS(write_run_file(path, bad));
-    CHECK_FALSE(fs::exists(run_file_temp_path(path)));
+    CHECK_FALSE(fs::exists(temporary_path(path)));
     std::ifstream in(path);
     std::string contents;
     std::getline(in, contents);

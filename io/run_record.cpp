@@ -1,4 +1,4 @@
-#include "backbone/run_record.hpp"
+#include "io/run_record.hpp"
 
 #include "packing/error.hpp"
 #include "packing/version.hpp"
@@ -362,34 +362,8 @@ RunResult read_run(const Group& root) {
   return r;
 }
 
-std::string run_file_temp_path(const std::string& path) {
-  return fmt::format("{}.tmp-{}", path, static_cast<long>(::getpid()));
-}
-
 void write_run_file(const std::string& path, const RunResult& result) {
   write_hdf5_atomically(path, [&](hdf5::File& f) { write_run(f, result); });
-}
-
-void write_hdf5_atomically(const std::string& path, const std::function<void(hdf5::File&)>& fill) {
-  const std::string tmp = run_file_temp_path(path);
-  try {
-    {
-      hdf5::File f = hdf5::File::create(tmp);
-      fill(f);
-      f.close();
-    }
-    // The rename is only atomic for the data if the data reached the disk first.
-    const int fd = ::open(tmp.c_str(), O_RDONLY);
-    if (fd >= 0) {
-      ::fsync(fd);
-      ::close(fd);
-    }
-    std::filesystem::rename(tmp, path);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
 }
 
 RunResult read_run_file(const std::string& path) {
@@ -414,34 +388,6 @@ RunResult read_run_file(const std::string& path) {
   } catch (const hdf5::Error& e) {
     throw InputError(fmt::format("{} is a damaged bijam result file: {}", path, e.what()));
   }
-}
-
-void check_output_writable(const std::string& path) {
-  namespace fs = std::filesystem;
-  const char* allowed = "give a file path in an existing, writable directory";
-  if (path.empty())
-    throw InputError(fmt::format("the output path is empty; {}", allowed));
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::is_directory(st))
-    throw InputError(fmt::format("cannot write output '{}': it is a directory; {}", path, allowed));
-  // Renaming onto a device or a fifo would replace it, not write into it.
-  if (fs::exists(st) && !fs::is_regular_file(st))
-    throw InputError(fmt::format(
-        "cannot write output '{}': it exists and is not a regular file; {}", path, allowed));
-  fs::path parent = fs::path(path).parent_path();
-  if (parent.empty())
-    parent = ".";
-  if (!fs::is_directory(parent, ec))
-    throw InputError(fmt::format("cannot write output '{}': directory '{}' does not exist; {}",
-                                 path, parent.string(), allowed));
-  const std::string tmp = run_file_temp_path(path);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-  if (fd < 0)
-    throw InputError(
-        fmt::format("cannot write output '{}': {}; {}", path, std::strerror(errno), allowed));
-  ::close(fd);
-  ::unlink(tmp.c_str());
 }
 
 // ---- summary ------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -128,3 +129,12 @@ private:
 void silence_error_printing();
 
 } // namespace bijam::hdf5
+
+namespace bijam {
+
+// Every bijam HDF5 output (runs, sweeps, convergence studies) is written this way:
+// fill writes a new file created at temporary_path(path), which is then closed,
+// synced and renamed onto path (write_atomically in io/atomic_file.hpp).
+void write_hdf5_atomically(const std::string& path, const std::function<void(hdf5::File&)>& fill);
+
+} // namespace bijam

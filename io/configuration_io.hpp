@@ -67,9 +67,4 @@ ReadConfiguration read_configuration(std::istream& in, ConfigurationFormat forma
 // an atom count then Lattice= for XYZ, a LAMMPS data file otherwise).
 ReadConfiguration read_configuration_file(const std::string& path);
 
-// Species counts and delta of a packing from its disks, X_S and f_n realised
-// (and requested, as there was no other request). Throws InputError if the
-// disks of one species differ in radius or a species is larger than Large.
-Composition composition_of(const Packing& p);
-
 } // namespace bijam

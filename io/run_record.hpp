@@ -1,9 +1,8 @@
 #pragma once
 
 #include "backbone/run_result.hpp"
-#include "packing/hdf5_file.hpp"
+#include "io/hdf5_file.hpp"
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -34,24 +33,11 @@ void write_run(hdf5::Group& root, const RunResult& result);
 // Reads what write_run wrote; throws hdf5::Error for a missing or mistyped piece.
 RunResult read_run(const hdf5::Group& root);
 
-// Writes to run_file_temp_path(path) and renames it onto path, so a file at path is
-// always complete; on any failure the temporary is removed and the error rethrown.
+// Written atomically (io/atomic_file.hpp): a file at path is always complete.
 void write_run_file(const std::string& path, const RunResult& result);
 // Throws InputError for a file that is missing, not HDF5, not written by bijam,
 // of a schema this build does not read, or damaged.
 RunResult read_run_file(const std::string& path);
-
-// path + ".tmp-<pid>": where write_run_file builds the file, exposed so that a
-// signal handler can remove it if the process is killed while writing.
-std::string run_file_temp_path(const std::string& path);
-// Creates run_file_temp_path(path), lets fill write it, syncs it to disk and renames
-// it onto path; on any failure the temporary is removed and path is left as it was.
-// Every bijam HDF5 output (runs, sweeps, convergence studies) is written this way.
-void write_hdf5_atomically(const std::string& path, const std::function<void(hdf5::File&)>& fill);
-
-// Throws InputError unless a file can be created at path (checked by creating and
-// removing the temporary beside it), so a run never starts only to fail at the end.
-void check_output_writable(const std::string& path);
 
 // A summary value: absent (JSON null) where the result has none, e.g. phi_J2 of a
 // packing with one transition, and for any non-finite number.

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+// Every file bijam writes (run, sweep and convergence files, configurations,
+// part files, figure data, scripts and pictures) reaches its path the same way:
+// built under a temporary name beside it, synced to disk, renamed onto it. A file
+// that exists is therefore complete, also after a crash or a kill mid-write, and
+// what a failed write leaves is at most a ".tmp-<pid>" file that the runners
+// recognise and remove.
+namespace bijam {
+
+// path + ".tmp-<pid>": where a write to path is built. The pid keeps two processes
+// writing the same path (two resumed sweeps) from sharing a temporary; exposed so
+// that a signal handler can remove it when the process is killed mid-write.
+std::string temporary_path(const std::string& path);
+
+// Calls build(temporary_path(path)) to create the file, syncs it, renames it onto
+// path and syncs the directory, so both the data and the new name survive a crash.
+// On any failure the temporary is removed, path is left as it was, and the error
+// is rethrown (a failing sync or rename as InputError naming path).
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& temporary)>& build);
+
+// write_atomically for a file whose whole content is `text`.
+void write_text_atomically(const std::string& path, const std::string& text);
+
+// Throws InputError unless a file can be created at path (checked by creating and
+// removing the temporary beside it), so a run never starts only to fail at the end.
+void check_output_writable(const std::string& path);
+
+} // namespace bijam

@@ -1,0 +1,178 @@
+#include "io/hdf5_file.hpp"
+
+#include "io/hdf5_internal.hpp"
+
+#include <cstring>
+#include <utility>
+
+namespace bijam::hdf5 {
+
+using namespace detail;
+
+// ---- datasets ---------------------------------------------------------------
+
+namespace {
+
+void write_dataset(hid_t loc, const std::string& where, std::string_view name, int rank,
+                   const hsize_t* dims, hid_t file_type, hid_t mem_type, const void* data,
+                   bool empty) {
+  const std::string n = z(name);
+  const std::string what = "cannot write dataset " + join(where, n);
+  Handle space = simple_space(rank, dims);
+  Handle ds(check_id(H5Dcreate2(loc, n.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                H5P_DEFAULT),
+                     what),
+            H5Dclose);
+  if (!empty)
+    check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
+  ds.close(what);
+}
+
+struct OpenDataset {
+  Handle ds, type, space;
+  H5T_class_t cls;
+  std::vector<hsize_t> dims;
+  std::size_t count = 0;
+};
+
+OpenDataset open_dataset(hid_t loc, const std::string& where, std::string_view name,
+                         int want_rank) {
+  const std::string n = z(name);
+  const std::string p = join(where, n);
+  const std::string what = "cannot read dataset " + p;
+  if (n.empty() || n.find('/') != std::string::npos ||
+      !check_tri(H5Lexists(loc, n.c_str(), H5P_DEFAULT), what))
+    throw Error("no dataset " + p);
+  OpenDataset d;
+  d.ds = Handle(check_id(H5Dopen2(loc, n.c_str(), H5P_DEFAULT), what), H5Dclose);
+  d.type = type_handle(H5Dget_type(d.ds.get()), what);
+  d.cls = type_class_of(d.type.get());
+  d.space = Handle(check_id(H5Dget_space(d.ds.get()), what), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(d.space.get());
+  if (rank < 0)
+    fail(what);
+  if (rank != want_rank)
+    throw Error("dataset " + p + " has " + std::to_string(rank) + " dimensions, expected " +
+                std::to_string(want_rank));
+  d.dims.resize(static_cast<std::size_t>(rank));
+  check(H5Sget_simple_extent_dims(d.space.get(), d.dims.data(), nullptr), what);
+  d.count = 1;
+  for (hsize_t x : d.dims)
+    d.count *= static_cast<std::size_t>(x);
+  return d;
+}
+
+template <class T>
+std::vector<T> read_numbers(hid_t loc, const std::string& where, std::string_view name,
+                            H5T_class_t want, const char* wanted, hid_t mem_type) {
+  OpenDataset d = open_dataset(loc, where, name, 1);
+  if (d.cls != want)
+    throw Error("dataset " + join(where, name) + " holds " + class_name(d.cls) + "s, not " +
+                wanted);
+  std::vector<T> out(d.count);
+  if (!out.empty())
+    check(H5Dread(d.ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+          "cannot read dataset " + join(where, name));
+  return out;
+}
+
+} // namespace
+
+void Group::write_doubles(std::string_view name, const std::vector<double>& v) {
+  const hsize_t dims[1] = {v.size()};
+  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, v.data(),
+                v.empty());
+}
+
+void Group::write_int64s(std::string_view name, const std::vector<std::int64_t>& v) {
+  const hsize_t dims[1] = {v.size()};
+  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_INT64, H5T_NATIVE_INT64, v.data(),
+                v.empty());
+}
+
+void Group::write_uint8s(std::string_view name, const std::vector<std::uint8_t>& v) {
+  const hsize_t dims[1] = {v.size()};
+  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_UINT8, H5T_NATIVE_UINT8, v.data(),
+                v.empty());
+}
+
+void Group::write_strings(std::string_view name, const std::vector<std::string>& v) {
+  std::vector<const char*> ptrs;
+  ptrs.reserve(v.size());
+  for (const auto& s : v)
+    ptrs.push_back(s.c_str());
+  Handle t = utf8_string_type();
+  const hsize_t dims[1] = {v.size()};
+  write_dataset(id(), path_, name, 1, dims, t.get(), t.get(), ptrs.data(), v.empty());
+}
+
+void Group::write_matrix(std::string_view name, const std::vector<double>& data, std::size_t rows,
+                         std::size_t cols) {
+  if (data.size() != rows * cols)
+    throw Error("cannot write dataset " + join(path_, name) + ": " + std::to_string(data.size()) +
+                " values do not fill " + std::to_string(rows) + " x " + std::to_string(cols));
+  const hsize_t dims[2] = {rows, cols};
+  write_dataset(id(), path_, name, 2, dims, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, data.data(),
+                data.empty());
+}
+
+std::vector<double> Group::read_doubles(std::string_view name) const {
+  return read_numbers<double>(id(), path_, name, H5T_FLOAT, "numbers", H5T_NATIVE_DOUBLE);
+}
+
+std::vector<std::int64_t> Group::read_int64s(std::string_view name) const {
+  return read_numbers<std::int64_t>(id(), path_, name, H5T_INTEGER, "integers", H5T_NATIVE_INT64);
+}
+
+std::vector<std::uint8_t> Group::read_uint8s(std::string_view name) const {
+  return read_numbers<std::uint8_t>(id(), path_, name, H5T_INTEGER, "integers", H5T_NATIVE_UINT8);
+}
+
+std::vector<std::string> Group::read_strings(std::string_view name) const {
+  OpenDataset d = open_dataset(id(), path_, name, 1);
+  const std::string what = "cannot read dataset " + join(path_, name);
+  if (d.cls != H5T_STRING)
+    throw Error("dataset " + join(path_, name) + " holds " + class_name(d.cls) + "s, not strings");
+  std::vector<std::string> out;
+  out.reserve(d.count);
+  if (d.count == 0)
+    return out;
+  if (check_tri(H5Tis_variable_str(d.type.get()), what)) {
+    Handle mem = utf8_string_type();
+    std::vector<char*> ptrs(d.count, nullptr);
+    check(H5Dread(d.ds.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), what);
+    for (char* p : ptrs)
+      out.emplace_back(p ? p : "");
+    check(H5Dvlen_reclaim(mem.get(), d.space.get(), H5P_DEFAULT, ptrs.data()), what);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(d.type.get());
+  std::vector<char> buf(size * d.count + 1, '\0');
+  check(H5Dread(d.ds.get(), d.type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), what);
+  const bool spacepad = H5Tget_strpad(d.type.get()) == H5T_STR_SPACEPAD;
+  for (std::size_t k = 0; k < d.count; ++k) {
+    std::string s(buf.data() + k * size, size);
+    s.resize(std::strlen(s.c_str()));
+    if (spacepad)
+      while (!s.empty() && s.back() == ' ')
+        s.pop_back();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Matrix Group::read_matrix(std::string_view name) const {
+  OpenDataset d = open_dataset(id(), path_, name, 2);
+  if (d.cls != H5T_FLOAT)
+    throw Error("dataset " + join(path_, name) + " holds " + class_name(d.cls) + "s, not numbers");
+  Matrix m;
+  m.rows = static_cast<std::size_t>(d.dims[0]);
+  m.cols = static_cast<std::size_t>(d.dims[1]);
+  m.data.resize(d.count);
+  if (!m.data.empty())
+    check(H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data.data()),
+          "cannot read dataset " + join(path_, name));
+  return m;
+}
+
+} // namespace bijam::hdf5

@@ -1,0 +1,184 @@
+#include "io/configuration_formats.hpp"
+
+#include "io/configuration_text.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+#include <istream>
+#include <numbers>
+#include <ostream>
+
+namespace bijam {
+
+using namespace configuration_text;
+
+namespace {
+
+bool is_section_keyword(std::string_view content) {
+  const std::string_view t = trim(content);
+  return !t.empty() && std::isalpha(static_cast<unsigned char>(t.front()));
+}
+
+} // namespace
+
+ReadConfiguration read_lammps_data(std::istream& is, const std::string& name) {
+  Lines in(is, name);
+  if (!in.next())
+    in.fail_at_end("a LAMMPS data file starts with a comment line, then its header");
+
+  RawConfiguration raw;
+  long long n = -1, types = -1;
+  bool has_x = false, has_y = false;
+  bool more = in.next_nonblank(true);
+  while (more && !is_section_keyword(in.content())) {
+    const auto t = split(in.content());
+    if (t.size() == 2 && t[1] == "atoms") {
+      n = in.integer_field(t[0], "the number of atoms");
+      if (n < 1)
+        in.fail(fmt::format("{} atoms: a packing needs at least one disk", n));
+    } else if (t.size() == 3 && t[1] == "atom" && t[2] == "types") {
+      types = in.integer_field(t[0], "the number of atom types");
+      if (types < 1)
+        in.fail(fmt::format("{} atom types: at least one is needed", types));
+    } else if (t.size() == 4 && (t[2] == "xlo" || t[2] == "ylo" || t[2] == "zlo")) {
+      const char axis = t[2][0];
+      if (t[3] != std::string(1, axis) + "hi")
+        in.fail(fmt::format("'{}' is not '{}lo {}hi'", trim(in.content()), axis, axis));
+      const double lo = in.number_field(t[0], std::string(1, axis) + "lo");
+      const double hi = in.number_field(t[1], std::string(1, axis) + "hi");
+      if (axis != 'z')
+        check_box_side(name, in.number(), axis, lo, hi);
+      if (axis == 'x') {
+        raw.xlo = lo;
+        raw.lx = hi - lo;
+        has_x = true;
+        raw.box_line = in.number();
+      } else if (axis == 'y') {
+        raw.ylo = lo;
+        raw.ly = hi - lo;
+        has_y = true;
+        raw.box_line = std::max(raw.box_line, in.number());
+      }
+    } else if (t.size() == 5 && t[3] == "xz") {
+      const double xy = in.number_field(t[0], "xy"), xz = in.number_field(t[1], "xz"),
+                   yz = in.number_field(t[2], "yz");
+      if (xy != 0.0 || xz != 0.0 || yz != 0.0)
+        in.fail("a tilted (triclinic) box: bijam reads square periodic boxes");
+    } else {
+      long long count = 0;
+      // Counts of things bijam has no use for (bonds, ellipsoids, ...) are allowed.
+      if (t.size() < 2 || !to_integer(t[0], count))
+        in.fail(fmt::format("'{}' is not a LAMMPS data header line", trim(in.content())));
+    }
+    more = in.next_nonblank(true);
+  }
+  if (n < 0)
+    in.fail_at_end("no 'N atoms' line in the header");
+
+  bool atoms_read = false;
+  std::string previous;
+  while (more) {
+    if (!is_section_keyword(in.content()))
+      in.fail(previous == "Atoms"
+                  ? fmt::format("more atom lines than the {} the header announces", n)
+                  : fmt::format("a line after the {} section's last entry", previous));
+    const std::string_view full(in.line());
+    const std::string section(trim(in.content()));
+    const std::size_t hash = full.find('#');
+    const std::string style =
+        hash == std::string_view::npos ? std::string() : std::string(trim(full.substr(hash + 1)));
+    if (section == "Atoms") {
+      if (atoms_read)
+        in.fail("a second Atoms section");
+      if (!style.empty() && style != "sphere")
+        in.fail(fmt::format("the Atoms section is atom_style {}; bijam reads atom_style sphere "
+                            "(id type diameter density x y z)",
+                            style));
+      if (!has_x || !has_y)
+        in.fail("no box: the header needs 'xlo xhi' and 'ylo yhi' lines before the Atoms section");
+      raw.has_ids = true;
+      raw.disks.reserve(static_cast<std::size_t>(std::min<long long>(n, 10'000'000)));
+      for (long long k = 0; k < n; ++k) {
+        if (!in.next_nonblank(true))
+          in.fail_at_end(
+              fmt::format("the Atoms section ends after {} of the {} atoms: truncated?", k, n));
+        if (is_section_keyword(in.content()))
+          in.fail(fmt::format("the Atoms section ends after {} of the {} atoms the header "
+                              "announces",
+                              k, n));
+        const auto t = split(in.content());
+        if (t.size() != 7 && t.size() != 10)
+          in.fail(fmt::format("{} fields, atom_style sphere has 7 (id type diameter density x y z) "
+                              "or 10 (with image flags)",
+                              t.size()));
+        RawDisk d;
+        d.id = in.integer_field(t[0], "atom id");
+        if (d.id < 1)
+          in.fail(fmt::format("atom id {} is not positive", d.id));
+        const long long type = in.integer_field(t[1], "atom type");
+        if (type < 1 || (types > 0 && type > types))
+          in.fail(fmt::format("atom type {} is outside 1 to {}", type, types > 0 ? types : 1));
+        d.r = 0.5 * in.radius_field(t[2], "diameter");
+        const double density = in.number_field(t[3], "density");
+        if (!(density > 0.0))
+          in.fail(fmt::format("density {} is not positive", t[3]));
+        d.x = in.number_field(t[4], "x");
+        d.y = in.number_field(t[5], "y");
+        (void)in.number_field(t[6], "z");
+        for (std::size_t m = 7; m < t.size(); ++m)
+          (void)in.integer_field(t[m], "image flag");
+        d.line = in.number();
+        raw.disks.push_back(d);
+      }
+      atoms_read = true;
+    } else if (section == "Velocities" || section == "Masses") {
+      const long long lines = section == "Masses" ? types : n;
+      if (lines < 1)
+        in.fail("a Masses section without an 'N atom types' line in the header");
+      for (long long k = 0; k < lines; ++k) {
+        if (!in.next_nonblank(true))
+          in.fail_at_end(fmt::format("the {} section ends after {} of its {} lines: truncated?",
+                                     section, k, lines));
+        const auto t = split(in.content());
+        if (is_section_keyword(in.content()))
+          in.fail(fmt::format("the {} section ends after {} of its {} lines", section, k, lines));
+        for (std::size_t m = 1; m < t.size(); ++m)
+          (void)in.number_field(t[m], section == "Masses" ? "mass" : "velocity");
+      }
+    } else {
+      in.fail(
+          fmt::format("section '{}' is not one bijam reads (Atoms, Velocities, Masses)", section));
+    }
+    previous = section;
+    more = in.next_nonblank(true);
+  }
+  if (!atoms_read)
+    in.fail_at_end("no Atoms section");
+  return finish(std::move(raw), name);
+}
+
+void write_lammps_data(std::ostream& out, const Packing& p) {
+  // LAMMPS sets an atom_style sphere mass from the data file's density as
+  // (4/3) pi r^3 density, in 2D too; bijam's disk mass is (d / d_L)^2 = 4 r^2
+  // (m_L = 1), so density = 3 / (pi r). (With 'set ... density/disc' the
+  // density to give is 4 / pi for every disk.)
+  const std::size_t n = p.size();
+  const std::string l = exact(p.box);
+  out << fmt::format("LAMMPS data file from bijam: {} disks, phi = {}, atom_style sphere, "
+                     "dimension 2, d_L = 1, mass = (d/d_L)^2\n\n",
+                     n, exact(p.phi()));
+  out << n << " atoms\n2 atom types\n\n";
+  out << "0 " << l << " xlo xhi\n0 " << l << " ylo yhi\n"
+      << exact(-0.5 * z_thickness) << " " << exact(0.5 * z_thickness) << " zlo zhi\n\n";
+  out << "Atoms # sphere\n\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.radius[i];
+    out << i + 1 << " " << lammps_type(p.species[i]) << " " << exact(2.0 * r) << " "
+        << exact(3.0 / (std::numbers::pi * r)) << " " << coordinate(p, i, 0) << " "
+        << coordinate(p, i, 1) << " 0\n";
+  }
+}
+
+} // namespace bijam

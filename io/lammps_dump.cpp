@@ -1,0 +1,145 @@
+#include "io/configuration_formats.hpp"
+
+#include "io/configuration_text.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+#include <istream>
+#include <numbers>
+#include <ostream>
+
+namespace bijam {
+
+using namespace configuration_text;
+
+ReadConfiguration read_lammps_dump(std::istream& is, const std::string& name) {
+  Lines in(is, name);
+  RawConfiguration raw;
+  long long n = -1;
+  bool has_box = false, has_timestep = false;
+  auto value_line = [&](const char* what) {
+    if (!in.next())
+      in.fail_at_end(fmt::format("{} has no value", what));
+    return split(in.line());
+  };
+  while (true) {
+    if (!in.next_nonblank(false))
+      in.fail_at_end("no ITEM: ATOMS section");
+    const std::string_view line = trim(in.line());
+    if (line.substr(0, 5) != "ITEM:")
+      in.fail(fmt::format("expected an 'ITEM:' line, got '{}'", line));
+    const std::string_view item = trim(line.substr(5));
+    if (item == "TIMESTEP") {
+      if (has_timestep)
+        in.fail("a second TIMESTEP before the atoms");
+      has_timestep = true;
+      const auto t = value_line("ITEM: TIMESTEP");
+      if (t.size() != 1)
+        in.fail("the timestep is one whole number");
+      (void)in.integer_field(t[0], "timestep");
+    } else if (item == "TIME" || item == "UNITS") {
+      (void)value_line("this ITEM");
+    } else if (item == "NUMBER OF ATOMS") {
+      const auto t = value_line("ITEM: NUMBER OF ATOMS");
+      if (t.size() != 1)
+        in.fail("the number of atoms is one whole number");
+      n = in.integer_field(t[0], "the number of atoms");
+      if (n < 1)
+        in.fail(fmt::format("{} atoms: a packing needs at least one disk", n));
+    } else if (item.substr(0, 10) == "BOX BOUNDS") {
+      const auto flags = split(item.substr(10));
+      if (std::find(flags.begin(), flags.end(), "xy") != flags.end())
+        in.fail("a tilted (triclinic) box: bijam reads square periodic boxes");
+      double lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        const auto t = value_line("ITEM: BOX BOUNDS");
+        if (t.size() != 2)
+          in.fail(fmt::format("{} fields, a box bound line is 'lo hi'", t.size()));
+        lo[a] = in.number_field(t[0], "box bound");
+        hi[a] = in.number_field(t[1], "box bound");
+        if (a < 2)
+          check_box_side(name, in.number(), "xy"[a], lo[a], hi[a]);
+      }
+      raw.xlo = lo[0];
+      raw.ylo = lo[1];
+      raw.lx = hi[0] - lo[0];
+      raw.ly = hi[1] - lo[1];
+      raw.box_line = in.number() - 1;
+      has_box = true;
+    } else if (item.substr(0, 5) == "ATOMS") {
+      if (n < 0)
+        in.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
+      if (!has_box)
+        in.fail("no box: ITEM: ATOMS before ITEM: BOX BOUNDS");
+      const auto cols = split(item.substr(5));
+      auto column = [&](std::initializer_list<std::string_view> names, std::string_view& found) {
+        for (std::size_t c = 0; c < cols.size(); ++c)
+          for (std::string_view want : names)
+            if (cols[c] == want) {
+              found = want;
+              return c;
+            }
+        return cols.size();
+      };
+      std::string_view id_name, x_name, y_name, r_name;
+      const std::size_t id_at = column({"id"}, id_name);
+      const std::size_t x_at = column({"x", "xu", "xs"}, x_name);
+      const std::size_t y_at = column({"y", "yu", "ys"}, y_name);
+      const std::size_t r_at = column({"radius", "diameter"}, r_name);
+      if (id_at == cols.size() || x_at == cols.size() || y_at == cols.size())
+        in.fail("ITEM: ATOMS needs columns id, x (or xu, xs) and y (or yu, ys)");
+      if (r_at == cols.size())
+        in.fail("ITEM: ATOMS has no radius (or diameter) column: bijam needs every disk's radius");
+      raw.has_ids = true;
+      raw.disks.reserve(static_cast<std::size_t>(std::min<long long>(n, 10'000'000)));
+      for (long long k = 0; k < n; ++k) {
+        if (!in.next())
+          in.fail_at_end(fmt::format("ITEM: NUMBER OF ATOMS announces {}, the file holds {}: "
+                                     "truncated?",
+                                     n, k));
+        const auto t = split(in.line());
+        if (t.size() != cols.size())
+          in.fail(fmt::format("{} fields, ITEM: ATOMS names {}", t.size(), cols.size()));
+        RawDisk d;
+        d.id = in.integer_field(t[id_at], "atom id");
+        d.x = in.number_field(t[x_at], x_name);
+        d.y = in.number_field(t[y_at], y_name);
+        if (x_name == "xs")
+          d.x = raw.xlo + d.x * raw.lx;
+        if (y_name == "ys")
+          d.y = raw.ylo + d.y * raw.ly;
+        d.r = in.radius_field(t[r_at], r_name);
+        if (r_name == "diameter")
+          d.r *= 0.5;
+        d.line = in.number();
+        raw.disks.push_back(d);
+      }
+      break;
+    } else {
+      in.fail(fmt::format("'ITEM: {}' is not one bijam reads", item));
+    }
+  }
+  if (in.next_nonblank(false)) {
+    if (trim(in.line()) == "ITEM: TIMESTEP")
+      in.fail("a second snapshot begins here: bijam reads one configuration; extract one "
+              "snapshot first");
+    in.fail(fmt::format("more lines than the {} atoms ITEM: NUMBER OF ATOMS announces", n));
+  }
+  return finish(std::move(raw), name);
+}
+
+void write_lammps_dump(std::ostream& out, const Packing& p, const DiskLabels& labels) {
+  const std::string l = exact(p.box);
+  out << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" << p.size() << "\n";
+  out << "ITEM: BOX BOUNDS pp pp pp\n0 " << l << "\n0 " << l << "\n"
+      << exact(-0.5 * z_thickness) << " " << exact(0.5 * z_thickness) << "\n";
+  out << "ITEM: ATOMS id type x y z radius" << (labels.z.empty() ? "" : " z_contacts")
+      << (labels.cls.empty() ? "" : " class") << "\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << i + 1 << " " << lammps_type(p.species[i]) << " " << coordinate(p, i, 0) << " "
+        << coordinate(p, i, 1) << " 0 " << exact(p.radius[i]) << label_columns(labels, i) << "\n";
+}
+
+} // namespace bijam
