@@ -369,7 +369,7 @@ int ConvergeCommand::execute() const {
   ConvergenceStudy study;
   const RunSpec& first = tasks.front().spec;
   study.composition = first.request.composition;
-  study.contact = first.request.contact;
+  study.contact = contact_law_name(first.request.contact);
   study.seeds = seeds;
   for (const Rate& r : rates)
     study.rates.push_back(r.value);

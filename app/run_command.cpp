@@ -71,6 +71,15 @@ void release_output() {
   pending_temp[0] = '\0';
 }
 
+// "2e-05 harmonic, 1e-06 hertz": each law's DEM rigidity threshold, for --help.
+std::string default_pressure_thresholds() {
+  std::string out;
+  for (const std::string& name : ContactLaws::names())
+    out += fmt::format("{}{:g} {}", out.empty() ? "" : ", ",
+                       dem_default_pressure_threshold(contact_law_from_name(name)), name);
+  return out;
+}
+
 } // namespace
 
 // ---- options ------------------------------------------------------------------
@@ -116,7 +125,7 @@ RunOptions::RunOptions(CLI::App& cmd) {
   cmd.add_option("--backend", backend_, "fire (quasi-static compress and minimise) or dem")
       ->capture_default_str()
       ->group(protocol);
-  cmd.add_option("--contact", rq.contact, "contact law: harmonic or hertz")
+  cmd.add_option("--contact", contact_, "contact law: " + ContactLaws::names_text())
       ->capture_default_str()
       ->group(protocol);
   cmd.add_option("--phi-init", rq.phi_init,
@@ -271,10 +280,8 @@ RunOptions::RunOptions(CLI::App& cmd) {
           ->capture_default_str()
           ->group(dem_group),
       cmd.add_option("--pressure-threshold", dem.pressure_threshold,
-                     fmt::format("rigid when the pressure exceeds this (0: {:g} hertz, {:g} "
-                                 "harmonic)",
-                                 dem_default_pressure_threshold("hertz"),
-                                 dem_default_pressure_threshold("harmonic")))
+                     "rigid when the pressure exceeds this (0: the law's default, " +
+                         default_pressure_thresholds() + ")")
           ->capture_default_str()
           ->group(dem_group),
   };
@@ -293,7 +300,7 @@ RunSpec RunOptions::spec() const {
       bad(fmt::format("{} applies to --backend {} only, not to --backend {}", o->get_name(),
                       fire ? "dem" : "fire", backend_));
 
-  (void)contact_law_from_name(rq.contact);
+  rq.contact = contact_law_from_name(contact_);
   if (fire) {
     const std::vector<std::string> names = minimiser_names();
     auto known = [&](const std::string& m) {

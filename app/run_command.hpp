@@ -29,6 +29,7 @@ public:
 private:
   RunSpec defaults_; // bound to the options: holds the parsed values afterwards
   std::string backend_ = "fire";
+  std::string contact_ = contact_law_name(RunRequest{}.contact);
   double delta_ = 0.0;
   double xs_ = 0.0, fn_ = 0.0;
   std::int64_t n_ = 1000;

@@ -4,6 +4,7 @@
 #include "backbone/run_result.hpp"
 #include "backbone/transitions.hpp"
 #include "packing/composition.hpp"
+#include "packing/contact_law.hpp"
 #include "packing/packing.hpp"
 
 #include <cstdint>
@@ -18,7 +19,7 @@ namespace bijam {
 struct RunRequest {
   Composition composition;
   std::uint64_t seed = 1;
-  std::string contact = "hertz";
+  ContactLaw contact = Hertz{};
   double phi_init = 0.3;
   double phi0 = 0.7;
   double phi_max = 0.95;

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     RunRequest r;
     r.composition = k.c;
     r.seed = 1;
-    r.contact = contact;
+    r.contact = contact_law_from_name(contact);
     const std::clock_t c0 = std::clock();
     const RunResult res = run_fire(r, FireSettings{});
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;

@@ -10,7 +10,7 @@
 namespace bijam {
 
 double force_exponent(const ContactLaw& law) {
-  return std::visit([](const auto& l) { return force_exponent(l); }, law);
+  return contact_law_info(law).force_exponent;
 }
 
 double restitution_beta(double e) {
@@ -22,7 +22,7 @@ double restitution_beta(double e) {
 
 double closed_form_psi(const ContactLaw& law, double e) {
   const double beta = restitution_beta(e);
-  return std::holds_alternative<Harmonic>(law) ? -2.0 * beta : -std::sqrt(5.0) * beta;
+  return contact_law_info(law).closed_form_psi_per_beta * beta;
 }
 
 namespace {

@@ -12,20 +12,15 @@ namespace bijam {
 // whatever the masses, radii and impact speed: the restitution depends on psi alone,
 // which is why one calibrated psi per (law, e) serves every species pair and speed.
 
-// The force exponent p of a law: 1 harmonic, 3/2 Hertz.
-constexpr double force_exponent(const Harmonic&) {
-  return 1.0;
-}
-constexpr double force_exponent(const Hertz&) {
-  return 1.5;
-}
+// The force exponent p of a law (its force_exponent): 1 harmonic, 3/2 Hertz.
 double force_exponent(const ContactLaw& law);
 
 // beta = ln e / sqrt(ln^2 e + pi^2), in (-1, 0]; e in (0, 1].
 double restitution_beta(double e);
 
-// psi of the closed forms in DESIGN.md: -2 beta (harmonic, exact for the linear
-// dashpot) and -sqrt(5) beta (the paper's Hertz form, approximate).
+// psi of the law's closed form (its closed_form_psi_per_beta times beta): -2 beta
+// (harmonic, exact for the linear dashpot) and -sqrt(5) beta (the paper's Hertz
+// form, approximate).
 double closed_form_psi(const ContactLaw& law, double e);
 
 // Restitution of the reduced collision for force exponent p and damping psi,

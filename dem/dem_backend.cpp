@@ -104,15 +104,12 @@ struct StageRecord {
 } // namespace
 
 // The rigidity onset read from a dynamic trace. Below phi_J the disks still
-// collide, and those collisions carry an elastic pressure of their own (paper
-// damping at the default rate, N = 256: 1e-6 to 3e-6 harmonic, 3e-8 to 1.1e-7
-// Hertz), so the threshold sits about ten times above that gas, yet low on the
-// jammed branch: harmonic P ~ 0.5 (phi - phi_J), so 2e-5 is 4e-5 in phi above
-// where the pressure extrapolates to zero; Hertz P ~ (0.33 (phi - phi_J))^(3/2), so
-// 1e-6 is 3e-4 above it, inside the 5e-4 over which n_L collapses to zero.
-// Faster runs carry a hotter gas; run_dem warns when it reaches the threshold.
-double dem_default_pressure_threshold(const std::string& contact) {
-  return contact == "hertz" ? 1e-6 : 2e-5;
+// collide, and those collisions carry an elastic pressure of their own, so each
+// law's threshold sits about ten times above that gas, yet low on the jammed
+// branch (the numbers are beside each law's dem_pressure_threshold). Faster runs
+// carry a hotter gas; run_dem warns when it reaches the threshold.
+double dem_default_pressure_threshold(const ContactLaw& law) {
+  return contact_law_info(law).dem_pressure_threshold;
 }
 
 void check_dem_settings(const RunRequest& r, const DemSettings& s) {
@@ -120,7 +117,6 @@ void check_dem_settings(const RunRequest& r, const DemSettings& s) {
     throw InputError(fmt::format("packing fractions must satisfy 0 < phi_init < phi0 < phi_max < 1 "
                                  "(got {}, {}, {})",
                                  r.phi_init, r.phi0, r.phi_max));
-  contact_law_from_name(r.contact);
   // A peak rate of 0.1 / t_c moves the box by a tenth of its size per collision:
   // nothing at or above that is a compression the contacts can follow.
   if (!finite_in(s.rate, 1e-300, 0.1) || s.rate <= 0.0)
@@ -170,7 +166,7 @@ void check_dem_settings(const RunRequest& r, const DemSettings& s) {
 RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   check_dem_settings(request, settings);
   const auto wall_start = std::chrono::steady_clock::now();
-  const ContactLaw law = contact_law_from_name(request.contact);
+  const ContactLaw& law = request.contact;
   auto say = [&](const std::string& line) {
     if (request.progress)
       request.progress(line);
@@ -218,9 +214,8 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
 
   LocatorOptions loc = request.locator;
   loc.criterion = RigidityCriterion::Pressure;
-  loc.pressure_threshold = settings.pressure_threshold > 0.0
-                               ? settings.pressure_threshold
-                               : dem_default_pressure_threshold(request.contact);
+  loc.pressure_threshold = settings.pressure_threshold > 0.0 ? settings.pressure_threshold
+                                                             : dem_default_pressure_threshold(law);
   loc.persistence = static_cast<std::size_t>(settings.persistence);
 
   const double area = packing.disk_area();
@@ -375,7 +370,8 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   Parameters& p = out.parameters;
   p.set("backend", std::string("dem"));
   p.set("contact", out.contact);
-  p.set(out.contact == "hertz" ? "E_star" : "k", 1.0);
+  const ContactLawInfo law_info = contact_law_info(law);
+  p.set(law_info.constant_name, law_info.constant);
   record_request_parameters(p, request);
   p.set("units", std::string("d_L = 1, m_L = 1, law constant = 1; times in t_c"));
   p.set("rate", settings.rate);
@@ -391,8 +387,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("relax_damping", settings.relax_damping);
   p.set("steps_per_collision", static_cast<std::int64_t>(settings.steps_per_collision));
   p.set("t_c", tc);
-  p.set("t_c_unit",
-        std::string(out.contact == "hertz" ? "sqrt(m_L / (E_star d_L))" : "sqrt(m_L / k)"));
+  p.set("t_c_unit", law_info.time_unit);
   p.set("t_c_min", ts.t_c_min / tc);
   p.set("t_c_min_pair", std::string(ts.fastest));
   p.set("dt", dt / tc);

@@ -3,6 +3,7 @@
 #include "backbone/run_request.hpp"
 #include "backbone/run_result.hpp"
 #include "dem/instability.hpp"
+#include "packing/contact_law.hpp"
 
 #include <string>
 
@@ -60,7 +61,7 @@ struct DemSettings {
 void check_dem_settings(const RunRequest& request, const DemSettings& settings);
 
 // The pressure threshold used when DemSettings::pressure_threshold is 0.
-double dem_default_pressure_threshold(const std::string& contact);
+double dem_default_pressure_threshold(const ContactLaw& law);
 
 // The paper's four-stage protocol (Supplemental Material, Sec. I). Throws
 // InputError for bad settings and DemInstability if the integration blows up.

@@ -146,7 +146,7 @@ void DemSystem::compute_forces(const Law& law, const double* v, double strain_ra
                               (v[2 * c.i + 1] - v[2 * c.j + 1]) * c.ny + strain_rate * c.distance;
     // k_n = F_el / alpha, the secant stiffness; sqrt(R* alpha) is shared with pair().
     double gamma = gamma_pre_[pt] * std::sqrt(law.secant_stiffness(c.alpha, c.reff));
-    if constexpr (std::is_same_v<Law, Harmonic>) {
+    if constexpr (Law::force_exponent == 1.0) {
       // The linear dashpot jumps from 0 to gamma alpha_dot at first touch (and back
       // at separation), but the kicks sample it only at step times, each sample
       // standing for the window [t - dt/2, t + dt/2]: the impulse of the first and
@@ -154,8 +154,8 @@ void DemSystem::compute_forces(const Law& law, const double* v, double strain_ra
       // O(dt) restitution error (2-3 % at e = 0.5 with 50 steps per collision).
       // A contact that began (or will end) u = alpha / |alpha_dot| < dt ago (ahead)
       // is on its first (last) sample, and spends u + dt/2 of the time it stands for
-      // in contact; weighting by that restores the impulse to O(dt^2). Hertz needs
-      // none of this: its dashpot vanishes as alpha^(1/4) at touch.
+      // in contact; weighting by that restores the impulse to O(dt^2). Stiffer-than-
+      // linear laws need none of this: Hertz's dashpot vanishes as alpha^(1/4) at touch.
       const double reach = std::abs(separating) * dt_;
       if (c.alpha < reach)
         gamma *= c.alpha / reach + 0.5;

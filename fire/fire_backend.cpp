@@ -44,24 +44,14 @@ void check_settings(const RunRequest& r, const FireSettings& s) {
         fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
 }
 
-double law_constant(const ContactLaw& law) {
-  return std::visit(
-      [](const auto& l) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(l)>, Harmonic>)
-          return l.k;
-        else
-          return l.e_star;
-      },
-      law);
-}
-
 void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& s,
                        const ContactLaw& law, double skin) {
   Parameters& p = out.parameters;
   p.set("backend", std::string("fire"));
   p.set("protocol", std::string(fire_protocol_name(s.protocol)));
   p.set("contact", out.contact);
-  p.set(out.contact == "hertz" ? "E_star" : "k", law_constant(law));
+  const ContactLawInfo info = contact_law_info(law);
+  p.set(info.constant_name, info.constant);
   p.set("minimiser", s.minimiser);
   p.set("decompression_minimiser",
         s.decompression_minimiser.empty() ? s.minimiser : s.decompression_minimiser);
@@ -105,7 +95,7 @@ FireProtocol fire_protocol_from_name(const std::string& name) {
 RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   check_settings(request, settings);
   const auto start = std::chrono::steady_clock::now();
-  const ContactLaw law = contact_law_from_name(request.contact);
+  const ContactLaw& law = request.contact;
   auto minimiser = make_minimiser(settings.minimiser);
   auto decompression_minimiser = settings.decompression_minimiser.empty()
                                      ? nullptr

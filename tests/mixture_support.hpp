@@ -14,7 +14,7 @@ inline RunRequest mixture_50_50(std::size_t n, std::uint64_t seed, const char* c
   RunRequest r;
   r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
   r.seed = seed;
-  r.contact = contact;
+  r.contact = contact_law_from_name(contact);
   return r;
 }
 

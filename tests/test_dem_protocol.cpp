@@ -15,7 +15,7 @@ RunRequest small_request(const std::string& contact, std::size_t n, std::uint64_
   RunRequest r;
   r.composition = composition_from_fn(1.0 / 1.4, 0.5, n);
   r.seed = seed;
-  r.contact = contact;
+  r.contact = contact_law_from_name(contact);
   return r;
 }
 
@@ -184,7 +184,8 @@ TEST_CASE("bad DEM settings are input errors", "[dem][input]") {
   rejects([](DemSettings& s, RunRequest&) { s.background_damping = -1.0; });
   rejects([](DemSettings& s, RunRequest&) { s.sample_dphi = 0.0; });
   rejects([](DemSettings&, RunRequest& q) { q.phi_max = q.phi0; });
-  rejects([](DemSettings&, RunRequest& q) { q.contact = "hooke"; });
+  // An unknown law cannot reach the request: it is refused where its name is parsed.
+  CHECK_THROWS_AS(contact_law_from_name("hooke"), InputError);
   DemSettings ok;
   CHECK_NOTHROW(check_dem_settings(r, ok));
   ok.restitution = 1.0;
