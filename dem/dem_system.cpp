@@ -34,9 +34,10 @@ DemSystem::DemSystem(Packing packing, std::vector<double> velocities, const Cont
       const double mb = 4.0 * radius[b] * radius[b];
       const unsigned pt = a + b;
       m_eff_[pt] = ma * mb / (ma + mb);
-      gamma_pre_[pt] = psi * std::sqrt(m_eff_[pt]);
       inv_dmin_[pt] = 1.0 / (2.0 * std::min(radius[a], radius[b]));
     }
+  psi_ = psi;
+  d_min_ = 2.0 * std::min(radius[0], radius[1]);
   mass_.resize(2 * n);
   inv_mass_.resize(2 * n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -77,6 +78,16 @@ void DemSystem::refresh(double strain_rate) {
     check(phi());
 }
 
+double DemSystem::worst_relative_overlap() const {
+  const Species* sp = packing_.species.data();
+  double worst = 0.0;
+  for_each_contact(packing_, list_, [&](const Contact& c) {
+    const unsigned pt = static_cast<unsigned>(sp[c.i]) + static_cast<unsigned>(sp[c.j]);
+    worst = std::max(worst, c.alpha * inv_dmin_[pt]);
+  });
+  return worst;
+}
+
 void DemSystem::check(double phi) const {
   if (!std::isfinite(kinetic_) || !std::isfinite(totals_.potential))
     throw DemInstability(stage_, phi,
@@ -84,13 +95,14 @@ void DemSystem::check(double phi) const {
                                      "stage {} at phi = {:.5f} after {} steps; use more steps per "
                                      "collision or a lower rate",
                                      stage_, phi, steps_));
-  if (guard_ > 0.0 && totals_.worst_overlap > guard_)
+  const double worst = guard_ > 0.0 ? worst_relative_overlap() : 0.0;
+  if (worst > guard_ && guard_ > 0.0)
     throw DemInstability(
         stage_, phi,
         fmt::format("dem: the integration went unstable in stage {} at phi = {:.5f} after {} "
                     "steps: an overlap reached {:.3f} of the smaller diameter of its pair (guard "
                     "{:.3f}); use more steps per collision or a lower rate",
-                    stage_, phi, steps_, totals_.worst_overlap, guard_));
+                    stage_, phi, steps_, worst, guard_));
 }
 
 } // namespace bijam

@@ -1,7 +1,9 @@
 #pragma once
 
+#include "dem/dashpot.hpp"
 #include "dem/instability.hpp"
 #include "packing/contact_law.hpp"
+#include "packing/elastic_force_kernel.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
 #include "packing/pair_forces.hpp"
@@ -26,9 +28,9 @@ struct FixedBox {
 
 // Totals of the last force evaluation, gathered in the same pass.
 struct DemForceTotals {
-  double potential = 0.0;     // elastic energy
-  double virial = 0.0;        // sum F_el |r_ij|
-  double worst_overlap = 0.0; // largest alpha / (smaller diameter of the pair)
+  double potential = 0.0;   // elastic energy
+  double virial = 0.0;      // sum F_el |r_ij|
+  double max_overlap = 0.0; // largest alpha
   std::size_t contacts = 0;
 };
 
@@ -87,6 +89,8 @@ public:
   const DemForceTotals& totals() const { return totals_; }
   std::array<double, 2> momentum() const;
   double pair_mass(unsigned pair_type) const { return m_eff_[pair_type]; }
+  // Largest alpha / (smaller diameter of the pair) at the present positions.
+  double worst_relative_overlap() const;
 
   // Replaces positions, box or velocities and re-evaluates the forces at them.
   void reset(const std::vector<double>& pos, double box, const std::vector<double>& vel,
@@ -116,9 +120,11 @@ private:
   std::vector<double> mass_;     // per coordinate
   ContactLaw law_;
   NeighbourList list_;
-  std::array<double, 3> m_eff_{};     // by pair type: 0 LL, 1 LS, 2 SS
-  std::array<double, 3> gamma_pre_{}; // psi sqrt(m*)
-  std::array<double, 3> inv_dmin_{};  // 1 / smaller diameter
+  std::array<double, 3> m_eff_{};    // by pair type: 0 LL, 1 LS, 2 SS
+  std::array<double, 3> inv_dmin_{}; // 1 / smaller diameter
+  double psi_ = 0.0;
+  double d_min_ = 0.0; // smallest diameter: alpha below guard * d_min is within the guard
+  PairScratch scratch_;
   double dt_ = 0.0;
   double drag_ = 0.0;
   double guard_ = 0.0;
@@ -130,50 +136,13 @@ private:
   std::string stage_ = "-";
 };
 
+// The elastic part is the minimisers' kernel and law (so the force is minus the
+// gradient of the energy they descend), the dashpot a policy of the same loop.
 template <class Law>
 void DemSystem::compute_forces(const Law& law, const double* v, double strain_rate) {
-  std::fill(force_.begin(), force_.end(), 0.0);
-  double* f = force_.data();
-  const Species* sp = packing_.species.data();
-  DemForceTotals t;
-  // The elastic part is Law::pair through the shared contact loop, the same code
-  // path as elastic_forces and hence as the energy the minimisers descend.
-  for_each_contact(packing_, list_, [&](const Contact& c) {
-    const PairTerms el = law.pair(c.alpha, c.reff);
-    const unsigned pt = static_cast<unsigned>(sp[c.i]) + static_cast<unsigned>(sp[c.j]);
-    // d|r_ij|/dt = -alpha_dot: peculiar relative velocity along n plus the affine part.
-    const double separating = (v[2 * c.i] - v[2 * c.j]) * c.nx +
-                              (v[2 * c.i + 1] - v[2 * c.j + 1]) * c.ny + strain_rate * c.distance;
-    // k_n = F_el / alpha, the secant stiffness; sqrt(R* alpha) is shared with pair().
-    double gamma = gamma_pre_[pt] * std::sqrt(law.secant_stiffness(c.alpha, c.reff));
-    if constexpr (Law::force_exponent == 1.0) {
-      // The linear dashpot jumps from 0 to gamma alpha_dot at first touch (and back
-      // at separation), but the kicks sample it only at step times, each sample
-      // standing for the window [t - dt/2, t + dt/2]: the impulse of the first and
-      // last step of every contact is then off by up to gamma alpha_dot dt / 2, an
-      // O(dt) restitution error (2-3 % at e = 0.5 with 50 steps per collision).
-      // A contact that began (or will end) u = alpha / |alpha_dot| < dt ago (ahead)
-      // is on its first (last) sample, and spends u + dt/2 of the time it stands for
-      // in contact; weighting by that restores the impulse to O(dt^2). Stiffer-than-
-      // linear laws need none of this: Hertz's dashpot vanishes as alpha^(1/4) at touch.
-      const double reach = std::abs(separating) * dt_;
-      if (c.alpha < reach)
-        gamma *= c.alpha / reach + 0.5;
-    }
-    const double fn = el.force - gamma * separating;
-    const double fx = fn * c.nx;
-    const double fy = fn * c.ny;
-    f[2 * c.i] += fx;
-    f[2 * c.i + 1] += fy;
-    f[2 * c.j] -= fx;
-    f[2 * c.j + 1] -= fy;
-    t.potential += el.energy;
-    t.virial += el.force * c.distance;
-    const double rel = c.alpha * inv_dmin_[pt];
-    t.worst_overlap = rel > t.worst_overlap ? rel : t.worst_overlap;
-    ++t.contacts;
-  });
-  totals_ = t;
+  const ForceSummary s =
+      pair_forces_into(packing_, list_, law, force_, scratch_, v, Dashpot{strain_rate, psi_, dt_});
+  totals_ = {s.energy, s.virial, s.max_overlap, s.contacts};
 }
 
 template <class Law, class Box, class After>
@@ -214,7 +183,7 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     kinetic_ = 0.5 * ke;
     t_ = t_new;
     ++steps_;
-    if (!std::isfinite(kinetic_) || (guard_ > 0.0 && totals_.worst_overlap > guard_))
+    if (!std::isfinite(kinetic_) || (guard_ > 0.0 && totals_.max_overlap > guard_ * d_min_))
       check(phi());
     if (after())
       break;

@@ -17,35 +17,65 @@ struct ForceSummary {
   double max_overlap = 0.0;
 };
 
-// Per-pair results of the first pass of elastic_forces_into, kept between calls so
-// that a minimisation allocates only once.
+// Per-pair results of the first pass of pair_forces_into, kept between calls so
+// that a minimisation allocates only once, and the per-pair constants (r_i + r_j,
+// R*, the damping's pair constant) of the list they were computed for: loaded
+// contiguously, they spare the loop two gathers and a division per pair.
 struct PairScratch {
   std::vector<double> fx, fy, energy, virial, overlap;
+  std::vector<double> rsum, reff, pair_constant;
+  std::uint64_t list_build_id = 0; // NeighbourList::build_id of the constants
+};
+
+// What the minimisers see: the elastic force alone. A damped force loop (DEM)
+// passes a policy with damped = true,
+//   double pair_constant(r_i, r_j), computed once per pair and list build, and
+//   double coefficient(const Law&, alpha, reff, pair_constant, separating, touching),
+// the dashpot coefficient gamma of one pair given the rate d|r_ij|/dt at which it
+// separates; it must be branch-free (selects, not jumps) to keep the loop SIMD.
+struct Undamped {
+  static constexpr bool damped = false;
+  double strain_rate = 0.0;
 };
 
 namespace detail {
 
-// The first pass of elastic_forces_into. Its arguments are distinct arrays; saying
+// The first pass of pair_forces_into. Its arguments are distinct arrays; saying
 // so (GCC's __restrict, honoured on parameters) is what lets the compiler use
 // gathers here, which it will not while the outputs might alias the inputs.
-template <class Law>
+// v (velocities, read only when damped) sits among them for the same reason.
+template <class Law, class Damping = Undamped>
 void pair_terms(std::size_t m, const PairIndex* __restrict pr, const double* __restrict x,
-                const double* __restrict r, double box, const Law& law, double* __restrict fx,
+                const double* __restrict rs, const double* __restrict rf,
+                const double* __restrict pc, double box, const Law& law, double* __restrict fx,
                 double* __restrict fy, double* __restrict en, double* __restrict vi,
-                double* __restrict ov) {
+                double* __restrict ov, const double* __restrict v = nullptr,
+                const Damping& damping = {}) {
   const double inv_box = 1.0 / box;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t i = pr[k].i, j = pr[k].j;
     const double dx = minimum_image(x[2 * i] - x[2 * j], box, inv_box);
     const double dy = minimum_image(x[2 * i + 1] - x[2 * j + 1], box, inv_box);
-    const double rsum = r[i] + r[j];
+    const double rsum = rs[k];
     const double d2 = dx * dx + dy * dy;
     const bool touching = d2 < rsum * rsum;
     // Away from contact the distance only needs to be non-zero: it multiplies zero.
     const double d = std::sqrt(touching ? d2 : rsum * rsum);
     const double alpha = touching ? rsum - d : 0.0;
-    const PairTerms t = law.pair(alpha, r[i] * r[j] / rsum);
-    const double f_over_d = t.force / d;
+    const double reff = rf[k];
+    const PairTerms t = law.pair(alpha, reff);
+    double f_over_d;
+    if constexpr (Damping::damped) {
+      const double inv_d = 1.0 / d;
+      // d|r_ij|/dt = -alpha_dot: relative velocity along n plus the affine part.
+      const double separating =
+          ((v[2 * i] - v[2 * j]) * dx + (v[2 * i + 1] - v[2 * j + 1]) * dy) * inv_d +
+          damping.strain_rate * d;
+      const double gamma = damping.coefficient(law, alpha, reff, pc[k], separating, touching);
+      f_over_d = (t.force - gamma * separating) * inv_d;
+    } else {
+      f_over_d = t.force / d;
+    }
     fx[k] = f_over_d * dx;
     fy[k] = f_over_d * dy;
     en[k] = t.energy;
@@ -54,17 +84,44 @@ void pair_terms(std::size_t m, const PairIndex* __restrict pr, const double* __r
   }
 }
 
+// Refreshes the per-pair constants of scratch if they are not those of this list build.
+// The damping's pair constant may depend only on the radii and on parameters that
+// stay fixed for the owner of the scratch (DemSystem: psi).
+template <class Damping>
+void pair_constants(const Packing& p, const NeighbourList& list, const Damping& damping,
+                    PairScratch& scratch) {
+  const std::vector<PairIndex>& pairs = list.pairs();
+  if (scratch.list_build_id == list.build_id() && scratch.rsum.size() == pairs.size())
+    return;
+  const std::size_t m = pairs.size();
+  scratch.rsum.resize(m);
+  scratch.reff.resize(m);
+  scratch.pair_constant.resize(Damping::damped ? m : 0);
+  const double* r = p.radius.data();
+  for (std::size_t k = 0; k < m; ++k) {
+    const double ri = r[pairs[k].i], rj = r[pairs[k].j];
+    scratch.rsum[k] = ri + rj;
+    scratch.reff[k] = ri * rj / (ri + rj);
+    if constexpr (Damping::damped)
+      scratch.pair_constant[k] = damping.pair_constant(ri, rj);
+  }
+  scratch.list_build_id = list.build_id();
+}
+
 } // namespace detail
 
-// Elastic forces of every pair of the list, in two passes. The first computes
-// each pair's force, energy and virial without branches or shared writes, so the
+// Pair forces of every pair of the list, in two passes. The first computes each
+// pair's force, energy and virial without branches or shared writes, so the
 // compiler turns it into SIMD code (8 pairs at a time with AVX-512); the second
 // adds them up in list order, as a pair-by-pair loop would. Non-touching pairs are
-// evaluated at zero overlap, where every law gives exactly zero. The contacts are
-// for_each_contact's (d^2 < (r_i + r_j)^2) and the sums run in the list's order.
-template <class Law>
-ForceSummary elastic_forces_into(const Packing& p, const NeighbourList& list, const Law& law,
-                                 std::vector<double>& force, PairScratch& scratch) {
+// evaluated at zero overlap, where every law (and every dashpot) gives exactly
+// zero. The contacts are for_each_contact's (d^2 < (r_i + r_j)^2) and the sums
+// run in the list's order. Energy and virial are the elastic part's only; with a
+// damping policy the forces include the dashpot at the velocities v.
+template <class Law, class Damping = Undamped>
+ForceSummary pair_forces_into(const Packing& p, const NeighbourList& list, const Law& law,
+                              std::vector<double>& force, PairScratch& scratch,
+                              const double* v = nullptr, const Damping& damping = {}) {
   force.assign(2 * p.size(), 0.0);
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
@@ -78,9 +135,11 @@ ForceSummary elastic_forces_into(const Packing& p, const NeighbourList& list, co
   const double* en = scratch.energy.data();
   const double* vi = scratch.virial.data();
   const double* ov = scratch.overlap.data();
-  detail::pair_terms(m, pairs.data(), p.pos.data(), p.radius.data(), p.box, law, scratch.fx.data(),
-                     scratch.fy.data(), scratch.energy.data(), scratch.virial.data(),
-                     scratch.overlap.data());
+  detail::pair_constants(p, list, damping, scratch);
+  detail::pair_terms(m, pairs.data(), p.pos.data(), scratch.rsum.data(), scratch.reff.data(),
+                     scratch.pair_constant.data(), p.box, law, scratch.fx.data(), scratch.fy.data(),
+                     scratch.energy.data(), scratch.virial.data(), scratch.overlap.data(), v,
+                     damping);
 
   ForceSummary s;
   double* f = force.data();
@@ -96,6 +155,13 @@ ForceSummary elastic_forces_into(const Packing& p, const NeighbourList& list, co
     s.max_overlap = ov[k] > s.max_overlap ? ov[k] : s.max_overlap;
   }
   return s;
+}
+
+// The minimisers' elastic forces.
+template <class Law>
+ForceSummary elastic_forces_into(const Packing& p, const NeighbourList& list, const Law& law,
+                                 std::vector<double>& force, PairScratch& scratch) {
+  return pair_forces_into(p, list, law, force, scratch);
 }
 
 } // namespace bijam

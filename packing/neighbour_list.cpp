@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -136,6 +137,8 @@ void NeighbourList::build(const Packing& p) {
   max_pair_range_ = 2.0 * r_max;
   size_at_build_ = n;
   ++builds_;
+  static std::atomic<std::uint64_t> last_build_id{0};
+  build_id_ = ++last_build_id;
 }
 
 bool NeighbourList::needs_rebuild(const Packing& p) const {

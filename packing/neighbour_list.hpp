@@ -32,6 +32,9 @@ public:
   const std::vector<PairIndex>& pairs() const { return pairs_; }
   double skin() const { return skin_; }
   std::size_t builds() const { return builds_; }
+  // Unique across all lists of the process: what was computed for one build of one
+  // list (per-pair constants) is recognised by it, even after the list is gone.
+  std::uint64_t build_id() const { return build_id_; }
 
 private:
   double skin_;
@@ -41,6 +44,7 @@ private:
   double max_pair_range_ = 0.0; // 2 r_max
   std::size_t size_at_build_ = 0;
   std::size_t builds_ = 0;
+  std::uint64_t build_id_ = 0;
   // Scratch kept between builds so that rebuilding allocates nothing.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
   std::vector<double> wrapped_;
