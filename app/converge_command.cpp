@@ -6,6 +6,7 @@
 #include "compare/convergence_report.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
+#include "dem/damping_regime.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
@@ -111,10 +112,11 @@ std::vector<Rate> parse_rates(const std::string& text) {
 std::vector<std::string> parse_dampings(const std::string& text) {
   std::vector<std::string> out;
   for (const std::string& item : split(text, ',')) {
-    if (item != "paper" && item != "overdamped")
-      bad(fmt::format("--damping '{}': unknown regime '{}'; allowed are paper, overdamped, or "
-                      "both as paper,overdamped",
-                      text, item));
+    if (!damping_regime_names.contains(item))
+      bad(fmt::format("--damping '{}': unknown regime '{}'; allowed are {}, or both as {},{}", text,
+                      item, damping_regime_names.names_text(),
+                      damping_regime_names.name(DampingRegime::Paper),
+                      damping_regime_names.name(DampingRegime::Overdamped)));
     if (std::find(out.begin(), out.end(), item) != out.end())
       bad(fmt::format("--damping '{}' names {} twice", text, item));
     out.push_back(item);

@@ -39,8 +39,9 @@ ExportCommand::ExportCommand(CLI::App& parent) {
   command_->add_option("run", input_, "the run's HDF5 file (bijam run -o)")->required();
   command_->add_option("--state", state_, "the state: J1 or J2")->capture_default_str();
   command_->add_option("--format", format_,
-                       "lammps-dump, lammps-data or xyz (default: from the extension of -o: "
-                       ".dump .lammpstrj, .data .lmp, .xyz .extxyz)");
+                       configuration_format_names.names_text() +
+                           " (default: from the extension of -o: .dump .lammpstrj, .data .lmp, "
+                           ".xyz .extxyz)");
   command_->add_option("-o,--output", output_, "the configuration file to write")->required();
   command_->footer("Exit status: 0 written; 2 bad input (one line on stderr, nothing written).");
 }

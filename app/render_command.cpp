@@ -1,6 +1,7 @@
 #include "app/render_command.hpp"
 
 #include "app/export_command.hpp"
+#include "backbone/transitions.hpp"
 #include "compare/render.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
@@ -49,9 +50,8 @@ int RenderCommand::execute() const {
     throw InputError("--state and --fractions both given: draw a state or the fractions");
   if (!fractions_ && normalisation_opt_->count() > 0)
     throw InputError("--normalisation applies to --fractions only");
-  if (normalisation_opt_->count() > 0 && normalisation_ != "all" && normalisation_ != "species")
-    throw InputError(
-        fmt::format("unknown --normalisation '{}': allowed are species, all", normalisation_));
+  const bool of_all_asked = normalisation_opt_->count() > 0 &&
+                            ns_normalisation_names.parse(normalisation_, "--normalisation");
   const FigureFiles files = figure_files(output_);
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); install it (Debian: apt-get "
@@ -64,10 +64,10 @@ int RenderCommand::execute() const {
   if (fractions_) {
     bool of_all = false;
     if (normalisation_opt_->count() > 0) {
-      of_all = normalisation_ == "all";
+      of_all = of_all_asked;
     } else if (const ParameterValue* v = run.parameters.find("ns_normalisation");
                v && std::holds_alternative<std::string>(*v)) {
-      of_all = std::get<std::string>(*v) == "all";
+      of_all = std::get<std::string>(*v) == ns_normalisation_names.name(true);
     }
     const std::string title =
         title_.empty() ? describe(run, input_) + (of_all ? "\nbackbone fractions over N"

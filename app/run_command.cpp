@@ -89,7 +89,7 @@ RunOptions::RunOptions(CLI::App& cmd) {
   FireSettings& fire = defaults_.fire;
   DemSettings& dem = defaults_.dem;
   max_iterations_ = static_cast<std::int64_t>(fire.minimisation.max_iterations);
-  ns_fraction_ = rq.locator.ns_of_all ? "all" : "species";
+  ns_fraction_ = ns_normalisation_names.name(rq.locator.ns_of_all);
   steps_per_collision_ = dem.steps_per_collision;
 
   const char* composition = "Composition";
@@ -312,24 +312,9 @@ RunSpec RunOptions::spec() const {
       bad(fmt::format("unknown decompression minimiser '{}': allowed are {}",
                       s.fire.decompression_minimiser, joined(names)));
   }
-  if (backbone_ == "paper")
-    rq.network.rule = BackboneRule::Paper;
-  else if (backbone_ == "pruned")
-    rq.network.rule = BackboneRule::Pruned;
-  else
-    bad(fmt::format("unknown backbone rule '{}': allowed are paper, pruned", backbone_));
-  if (ns_fraction_ == "all")
-    rq.locator.ns_of_all = true;
-  else if (ns_fraction_ == "species")
-    rq.locator.ns_of_all = false;
-  else
-    bad(fmt::format("unknown --ns-fraction '{}': allowed are all, species", ns_fraction_));
-  if (damping_ == "paper")
-    s.dem.damping = DampingRegime::Paper;
-  else if (damping_ == "overdamped")
-    s.dem.damping = DampingRegime::Overdamped;
-  else
-    bad(fmt::format("unknown damping regime '{}': allowed are paper, overdamped", damping_));
+  rq.network.rule = backbone_rule_names.parse(backbone_, "backbone rule");
+  rq.locator.ns_of_all = ns_normalisation_names.parse(ns_fraction_, "--ns-fraction");
+  s.dem.damping = damping_regime_names.parse(damping_, "damping regime");
 
   const bool from_file = init_opt_->count() > 0;
   if (from_file)

@@ -34,9 +34,9 @@ private:
   double xs_ = 0.0, fn_ = 0.0;
   std::int64_t n_ = 1000;
   std::string seed_;
-  std::string backbone_ = "pruned";
-  std::string damping_ = "paper";
-  std::string protocol_ = "decompress";
+  std::string backbone_ = backbone_rule_names.name(NetworkOptions{}.rule);
+  std::string damping_ = damping_regime_names.name(DemSettings{}.damping);
+  std::string protocol_ = fire_protocol_names.name(FireSettings{}.protocol);
   std::int64_t above_points_ = 0;
   std::string ns_fraction_;
   std::int64_t max_iterations_ = 0;

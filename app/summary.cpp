@@ -1,5 +1,6 @@
 #include "app/summary.hpp"
 
+#include "fire/fire_backend.hpp"
 #include "io/run_record.hpp"
 
 #include <fmt/format.h>
@@ -37,8 +38,9 @@ std::string human_summary(const RunResult& r, const std::string& output) {
   } else {
     out += t.count == 2 ? "two transitions" : "one transition";
     const ParameterValue* protocol = r.parameters.find("protocol");
-    const bool quench = protocol && std::holds_alternative<std::string>(*protocol) &&
-                        std::get<std::string>(*protocol) == "quench";
+    const bool quench =
+        protocol && std::holds_alternative<std::string>(*protocol) &&
+        std::get<std::string>(*protocol) == fire_protocol_names.name(FireProtocol::Quench);
     out += quench ? " (quench protocol):\n" : " (decompression branch):\n";
     out += state_line("phi_J1", t.phi_j1, r.state_j1);
     if (t.count == 2 && t.phi_j2)

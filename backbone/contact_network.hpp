@@ -1,6 +1,7 @@
 #pragma once
 
 #include "packing/contact_law.hpp"
+#include "packing/name_table.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
 #include "packing/pair_forces.hpp"
@@ -17,6 +18,8 @@ enum class BackboneRule {
   Paper,  // backbone = Z >= 4, counted over all contacts (Petit & Sperl)
   Pruned, // iteratively remove disks with Z < d + 1 = 3 until none is left
 };
+inline constexpr NameTable<BackboneRule, 2> backbone_rule_names{
+    {{{BackboneRule::Pruned, "pruned"}, {BackboneRule::Paper, "paper"}}}};
 
 struct NetworkOptions {
   // Pruned by default: in minimised packings, which sit near isostaticity, about

@@ -15,10 +15,10 @@ void record_request_parameters(Parameters& p, const RunRequest& r) {
   p.set("phi_init", r.phi_init);
   p.set("phi0", r.phi0);
   p.set("phi_max", r.phi_max);
-  p.set("backbone_rule", std::string(r.network.rule == BackboneRule::Paper ? "paper" : "pruned"));
+  p.set("backbone_rule", std::string(backbone_rule_names.name(r.network.rule)));
   p.set("contact_energy_floor", r.network.contact_energy_floor);
   p.set("ns_threshold", r.locator.ns_threshold);
-  p.set("ns_normalisation", std::string(r.locator.ns_of_all ? "all" : "species"));
+  p.set("ns_normalisation", std::string(ns_normalisation_names.name(r.locator.ns_of_all)));
   p.set("j2_min_gap", r.locator.min_gap);
   p.set("j2_min_rise", r.locator.min_rise);
   p.set("persistence", static_cast<std::int64_t>(r.locator.persistence));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "backbone/trace.hpp"
+#include "packing/name_table.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -12,6 +13,9 @@ enum class RigidityCriterion {
   Pressure, // pressure above a threshold (DEM)
 };
 
+// The names of LocatorOptions::ns_of_all: "all" (N_S^c / N) or "species" (N_S^c / N_S).
+inline constexpr NameTable<bool, 2> ns_normalisation_names{{{{false, "species"}, {true, "all"}}}};
+
 struct LocatorOptions {
   RigidityCriterion criterion = RigidityCriterion::Energy;
   double energy_threshold = 1e-16; // per particle, reduced units
@@ -20,7 +24,7 @@ struct LocatorOptions {
   // Which n_S the threshold is compared with: the paper defines n_S = N_S^c / N
   // for this criterion (Supplemental Sec. II), so that is the default; the
   // per-species N_S^c / N_S is the alternative.
-  bool ns_of_all = true;
+  bool ns_of_all = true; // named by ns_normalisation_names
   // phi_J2 must lie at least this far above phi_J1 to count as a second transition.
   // "Clearly above": five times the seed-to-seed spread of phi_J1 at N = 1000, so
   // the gradual rise of n_S through n_S* just above a single transition is not

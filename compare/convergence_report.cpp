@@ -2,6 +2,7 @@
 
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
+#include "dem/damping_regime.hpp"
 #include "packing/version.hpp"
 
 #include <algorithm>
@@ -79,8 +80,12 @@ std::string pad(const std::string& s, std::size_t w) {
 
 // --- the figure -------------------------------------------------------------------------
 
+bool is_overdamped(const std::string& regime) {
+  return regime == damping_regime_names.name(DampingRegime::Overdamped);
+}
+
 const char* regime_colour(const std::string& regime) {
-  return regime == "overdamped" ? "#1b6fb5" : "#d95f02";
+  return is_overdamped(regime) ? "#1b6fb5" : "#d95f02";
 }
 
 struct Plot {
@@ -184,7 +189,7 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
       // The regimes are drawn a little apart in rate, so their error bars do not overlap.
       clauses.push_back(fmt::format("'' index {} using ($1*{}):2:3 with yerrorbars pt 7 ps 1.3 lw "
                                     "1.5 lc rgb '{}' title 'DEM {} (mean ± sd)'",
-                                    i, l.regime == "overdamped" ? "1.04" : "0.96", colour,
+                                    i, is_overdamped(l.regime) ? "1.04" : "0.96", colour,
                                     l.regime));
       if (f.established) {
         const std::size_t m =

@@ -1,5 +1,6 @@
 #include "compare/render.hpp"
 
+#include "backbone/transitions.hpp"
 #include "io/atomic_file.hpp"
 #include "packing/error.hpp"
 
@@ -338,7 +339,7 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
   const ParameterValue* norm = run.parameters.find("ns_normalisation");
   if (ns && norm && std::holds_alternative<double>(*ns) &&
       std::holds_alternative<std::string>(*norm) &&
-      (std::get<std::string>(*norm) == "all") == of_all) {
+      (std::get<std::string>(*norm) == ns_normalisation_names.name(true)) == of_all) {
     s += fmt::format("nSstar = {}\n", real(std::get<double>(*ns)));
     s += "set arrow from graph 0, first nSstar to graph 1, first nSstar nohead dt 3 lc rgb "
          "'gray50'\n"

@@ -18,10 +18,6 @@ namespace bijam {
 
 namespace {
 
-const char* regime_name(DampingRegime d) {
-  return d == DampingRegime::Overdamped ? "overdamped" : "paper";
-}
-
 bool finite_in(double x, double lo, double hi) {
   return std::isfinite(x) && x >= lo && x <= hi;
 }
@@ -380,7 +376,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("compaction_rate", settings.compaction_rate);
   p.set("rate_definition", std::string("peak |dL/dt| / L(phi0) times t_c, cosine ramps"));
   p.set("restitution", settings.restitution);
-  p.set("damping", std::string(regime_name(settings.damping)));
+  p.set("damping", std::string(damping_regime_names.name(settings.damping)));
   p.set("damping_psi", psi);
   p.set("damping_psi_closed_form", closed_form_psi(law, settings.restitution));
   p.set("background_damping", background);

@@ -2,17 +2,13 @@
 
 #include "backbone/run_request.hpp"
 #include "backbone/run_result.hpp"
+#include "dem/damping_regime.hpp"
 #include "dem/instability.hpp"
 #include "packing/contact_law.hpp"
 
 #include <string>
 
 namespace bijam {
-
-enum class DampingRegime {
-  Paper,      // restitution-only contact damping (plus background damping while relaxing)
-  Overdamped, // strong background damping, of order 1/t_c: quasi-static motion
-};
 
 // Units: d_L = 1, m_L = 1 (mass proportional to area), the law's constant (k or
 // E*) = 1; times and rates in t_c, the undamped head-on collision time of two

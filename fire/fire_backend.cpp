@@ -81,15 +81,11 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
 } // namespace
 
 const char* fire_protocol_name(FireProtocol p) {
-  return p == FireProtocol::Quench ? "quench" : "decompress";
+  return fire_protocol_names.name(p);
 }
 
 FireProtocol fire_protocol_from_name(const std::string& name) {
-  if (name == "decompress")
-    return FireProtocol::Decompress;
-  if (name == "quench")
-    return FireProtocol::Quench;
-  throw InputError(fmt::format("unknown protocol '{}': allowed are decompress, quench", name));
+  return fire_protocol_names.parse(name, "protocol");
 }
 
 RunResult run_fire(const RunRequest& request, const FireSettings& settings) {

@@ -3,6 +3,7 @@
 #include "backbone/run_request.hpp"
 #include "backbone/run_result.hpp"
 #include "fire/minimiser.hpp"
+#include "packing/name_table.hpp"
 
 #include <cstddef>
 #include <string>
@@ -13,6 +14,8 @@ namespace bijam {
 // on the way down, which anneals). Quench: O'Hern et al. 2003 (a random start
 // minimised, then the current state compressed or decompressed in halving steps).
 enum class FireProtocol { Decompress, Quench };
+inline constexpr NameTable<FireProtocol, 2> fire_protocol_names{
+    {{{FireProtocol::Decompress, "decompress"}, {FireProtocol::Quench, "quench"}}}};
 const char* fire_protocol_name(FireProtocol p);
 // Throws InputError naming the allowed protocols.
 FireProtocol fire_protocol_from_name(const std::string& name);

@@ -27,25 +27,11 @@ void check_labels(const Packing& p, const DiskLabels& labels) {
 } // namespace
 
 std::string configuration_format_name(ConfigurationFormat format) {
-  switch (format) {
-  case ConfigurationFormat::LammpsDump:
-    return "lammps-dump";
-  case ConfigurationFormat::LammpsData:
-    return "lammps-data";
-  case ConfigurationFormat::ExtendedXyz:
-    return "xyz";
-  }
-  return "?";
+  return configuration_format_names.name(format);
 }
 
 ConfigurationFormat configuration_format_from_name(std::string_view name) {
-  for (auto f : {ConfigurationFormat::LammpsDump, ConfigurationFormat::LammpsData,
-                 ConfigurationFormat::ExtendedXyz})
-    if (name == configuration_format_name(f))
-      return f;
-  throw InputError(fmt::format("unknown configuration format '{}': allowed are lammps-dump, "
-                               "lammps-data, xyz",
-                               name));
+  return configuration_format_names.parse(name, "configuration format");
 }
 
 bool configuration_format_from_extension(const std::string& path, ConfigurationFormat& format) {

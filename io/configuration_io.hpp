@@ -1,6 +1,7 @@
 #pragma once
 
 #include "packing/composition.hpp"
+#include "packing/name_table.hpp"
 #include "packing/packing.hpp"
 
 #include <iosfwd>
@@ -30,6 +31,10 @@
 namespace bijam {
 
 enum class ConfigurationFormat { LammpsDump, LammpsData, ExtendedXyz };
+inline constexpr NameTable<ConfigurationFormat, 3> configuration_format_names{
+    {{{ConfigurationFormat::LammpsDump, "lammps-dump"},
+      {ConfigurationFormat::LammpsData, "lammps-data"},
+      {ConfigurationFormat::ExtendedXyz, "xyz"}}}};
 
 // "lammps-dump", "lammps-data", "xyz".
 std::string configuration_format_name(ConfigurationFormat format);
