@@ -1,5 +1,6 @@
 #include "compare/convergence_report.hpp"
 
+#include "compare/dat_file.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "dem/damping_regime.hpp"
@@ -18,10 +19,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-std::string dat(double x) {
-  return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
-}
 
 std::string pm(double x, double e, int digits = 5) {
   if (!std::isfinite(x))

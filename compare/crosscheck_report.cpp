@@ -1,5 +1,6 @@
 #include "compare/crosscheck_report.hpp"
 
+#include "compare/dat_file.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "packing/version.hpp"
@@ -14,10 +15,6 @@ namespace bijam {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string dat(double x) {
-  return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
-}
 
 std::string mean_cell(const SeedStat& s) {
   if (s.count == 0)

@@ -1,6 +1,7 @@
 #include "compare/render.hpp"
 
 #include "backbone/transitions.hpp"
+#include "compare/process.hpp"
 #include "io/atomic_file.hpp"
 #include "packing/error.hpp"
 
@@ -10,13 +11,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <stdexcept>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace bijam {
@@ -95,70 +94,6 @@ std::string script_head(const FigureFiles& files, const std::string& what, int w
                      "set output outfile\n",
                      comment(what), base_name(files.data), base_name(files.script),
                      single_quoted(base_name(files.picture)), width, height, width, height);
-}
-
-struct Process {
-  int status = -1; // exit status, or -1 if it did not exit normally
-  std::string err;
-};
-
-// Runs exe with args in cwd, stdin and stdout on /dev/null, and collects stderr.
-Process run_process(const std::string& exe, const std::vector<std::string>& args,
-                    const std::string& cwd) {
-  int fds[2];
-  if (::pipe(fds) != 0)
-    throw std::runtime_error(fmt::format("cannot run {}: {}", exe, std::strerror(errno)));
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const auto& a : args)
-    argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::runtime_error(fmt::format("cannot run {}: {}", exe, std::strerror(errno)));
-  }
-  if (pid == 0) {
-    // Only async-signal-safe calls between fork and exec.
-    const int null = ::open("/dev/null", O_RDWR);
-    if (null >= 0) {
-      ::dup2(null, 0);
-      ::dup2(null, 1);
-    }
-    ::dup2(fds[1], 2);
-    ::close(fds[0]);
-    ::close(fds[1]);
-    if (::chdir(cwd.c_str()) != 0)
-      ::_exit(126);
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  ::close(fds[1]);
-  Process p;
-  std::array<char, 4096> buf;
-  ssize_t got;
-  while ((got = ::read(fds[0], buf.data(), buf.size())) != 0) {
-    if (got < 0) {
-      if (errno == EINTR)
-        continue;
-      break;
-    }
-    p.err.append(buf.data(), static_cast<std::size_t>(got));
-  }
-  ::close(fds[0]);
-  int raw = 0;
-  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
-  }
-  p.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return p;
-}
-
-std::string last_line(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' '))
-    s.pop_back();
-  const std::size_t nl = s.find_last_of('\n');
-  return nl == std::string::npos ? s : s.substr(nl + 1);
 }
 
 bool is_png(const std::string& path) {
@@ -409,11 +344,11 @@ void render_figure(const Figure& figure, const FigureFiles& files) {
     write_text_atomically(files.script, figure.script);
     // gnuplot draws into the temporary, so a failed drawing never reaches the picture.
     write_atomically(files.picture, [&](const std::string& tmp) {
-      const Process p = run_process(
-          gnuplot, {"-e", "outfile = " + single_quoted(base_name(tmp)), base_name(files.script)},
+      const ProcessRun p = run_process(
+          {gnuplot, "-e", "outfile = " + single_quoted(base_name(tmp)), base_name(files.script)},
           folder.string());
       if (p.status != 0) {
-        const std::string why = last_line(p.err);
+        const std::string why = last_line(p.output);
         throw std::runtime_error(fmt::format("gnuplot failed (exit status {}) drawing {}{}{}",
                                              p.status, files.picture, why.empty() ? "" : ": ",
                                              why));

@@ -1,0 +1,420 @@
+#include "compare/diagram_figures.hpp"
+
+#include "compare/dat_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+namespace bijam::diagram {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// N_S / N_L of the iso-lines drawn on the map (the paper's Fig. 1c draws a few such).
+constexpr double iso_ratios[] = {0.5, 1.0, 2.0, 5.0, 10.0, 20.0};
+
+// --- data files -----------------------------------------------------------------------
+
+std::string points_dat(const DiagramInput& in, const DiagramAnalysis& a) {
+  const DiagramGrid& g = a.grid;
+  std::string s = fmt::format(
+      "# bijam diagram: grid averages over the realisations of {}\n"
+      "# One block per size ratio (gnuplot index k is the k-th delta, increasing); mean and\n"
+      "# sample standard deviation over the finished runs; the second transition over the\n"
+      "# runs that found one. NaN: absent.\n"
+      "# columns: 1 delta  2 X_S  3 f_n  4 X_S_realised  5 f_n_realised  6 N_S/N_L  7 runs\n"
+      "#   8 failed  9 two_transitions  10 majority_two  11 in_region  12 phi_J1  13 phi_J1_std\n"
+      "#   14 phi_J2  15 phi_J2_std  16 n_L1  17 n_S1  18 n_S2  19 dn_S  20 alpha1\n"
+      "#   21 alpha1_std  22 alpha2  23 alpha2_std\n",
+      in.source);
+  std::vector<char> region(g.size(), 0);
+  for (std::size_t k : a.emerging.region)
+    region[k] = 1;
+  for (std::size_t i = 0; i < g.delta.size(); ++i) {
+    if (i > 0)
+      s += "\n\n";
+    for (std::size_t j = 0; j < g.composition.size(); ++j) {
+      const PointAverage* p = g.at(i, j);
+      if (!p)
+        continue;
+      const double d = g.delta[i], c = g.composition[j];
+      const double xs = g.xs(d, c);
+      s += fmt::format(
+          "{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", dat(d), dat(xs),
+          dat(g.fn(d, c)), dat(p->runs ? p->xs : nan), dat(p->runs ? p->fn : nan),
+          dat(ns_over_nl(xs, d)), p->runs, p->failed, p->two, majority_two(*p) ? 1 : 0,
+          static_cast<int>(region[i * g.composition.size() + j]), dat(mean_or_nan(p->phi_j1)),
+          dat(std_or_nan(p->phi_j1)), dat(mean_or_nan(p->phi_j2)), dat(std_or_nan(p->phi_j2)),
+          dat(mean_or_nan(p->n_l1)), dat(mean_or_nan(p->n_s1)), dat(mean_or_nan(p->n_s2)),
+          dat(mean_or_nan(p->dn_s)), dat(mean_or_nan(p->alpha1)), dat(std_or_nan(p->alpha1)),
+          dat(mean_or_nan(p->alpha2)), dat(std_or_nan(p->alpha2)));
+    }
+  }
+  return s;
+}
+
+std::string surface_dat(const DiagramAnalysis& a) {
+  const DiagramGrid& g = a.grid;
+  std::string s = fmt::format(
+      "# bijam diagram: the {} interpolant of the grid averages on a {} x {} lattice\n"
+      "# (gnuplot grid format: one scan along the composition per size ratio). The fractions\n"
+      "# are clamped to [0, 1]; dn_S is 0 where a run found one transition.\n"
+      "# columns: 1 delta  2 X_S  3 f_n  4 phi_J1  5 n_L1  6 n_S1  7 dn_S  8 in_region\n",
+      interpolation_name(a.interpolation), a.phi.x.size(), a.phi.y.size());
+  const std::size_t ny = a.phi.y.size();
+  for (std::size_t i = 0; i < a.phi.x.size(); ++i) {
+    if (i > 0)
+      s += '\n';
+    for (std::size_t j = 0; j < ny; ++j) {
+      const double d = a.phi.x[i], c = a.phi.y[j];
+      s += fmt::format("{} {} {} {} {} {} {} {}\n", dat(d), dat(g.xs(d, c)), dat(g.fn(d, c)),
+                       dat(a.phi.at(i, j)), dat(a.n_l1.at(i, j)), dat(a.n_s1.at(i, j)),
+                       dat(a.dn_s.at(i, j)), static_cast<int>(a.in_region[i * ny + j]));
+    }
+  }
+  return s;
+}
+
+std::string slices_dat(const DiagramAnalysis& a) {
+  const DiagramGrid& g = a.grid;
+  std::string s = "# bijam diagram: the interpolated phi_J1 along the composition at each "
+                  "measured size ratio\n# (gnuplot index k is the k-th delta, as in "
+                  "points.dat)\n# columns: 1 delta  2 X_S  3 f_n  4 phi_J1\n";
+  for (std::size_t i = 0; i < g.delta.size(); ++i) {
+    if (i > 0)
+      s += "\n\n";
+    for (std::size_t j = 0; j < a.slice_c.size(); ++j)
+      s += fmt::format("{} {} {} {}\n", dat(g.delta[i]), dat(g.xs(g.delta[i], a.slice_c[j])),
+                       dat(g.fn(g.delta[i], a.slice_c[j])), dat(a.slices[i][j]));
+  }
+  return s;
+}
+
+std::string iso_dat(const DiagramAnalysis& a, std::string& labels) {
+  std::string s = "# bijam diagram: lines of constant N_S/N_L, X_S = r delta^2 / (1 + r "
+                  "delta^2)\n# (one block per ratio r)\n# columns: 1 r  2 delta  3 X_S\n";
+  labels = "# bijam diagram: where each N_S/N_L line leaves the plotted rectangle\n"
+           "# columns: 1 X_S  2 delta  3 label\n";
+  bool first = true;
+  for (double r : iso_ratios) {
+    const auto xs_of = [r](double d) { return r * d * d / (1.0 + r * d * d); };
+    // The line rises with delta: drawn only if it crosses the plotted rectangle.
+    if (xs_of(a.delta_hi) < a.xs_lo || xs_of(a.delta_lo) > a.xs_hi)
+      continue;
+    if (!first)
+      s += "\n\n";
+    first = false;
+    for (int k = 0; k <= 200; ++k) {
+      const double d = a.delta_lo + (a.delta_hi - a.delta_lo) * k / 200.0;
+      s += fmt::format("{} {} {}\n", dat(r), dat(d), dat(xs_of(d)));
+    }
+    // The label sits just inside the rectangle where the line leaves it, at the top or,
+    // for a line that leaves through the right-hand side, there.
+    const double inset_d = 0.03 * (a.delta_hi - a.delta_lo);
+    const double inset_x = 0.03 * (a.xs_hi - a.xs_lo);
+    double d = a.delta_hi - inset_d;
+    if (xs_of(a.delta_hi) > a.xs_hi)
+      d = std::sqrt(a.xs_hi / (r * (1.0 - a.xs_hi)));
+    const double x = std::min(xs_of(d), a.xs_hi - inset_x);
+    labels += fmt::format("{} {} \"{:g}\"\n", dat(x), dat(d), r);
+  }
+  return s;
+}
+
+std::string furnas_dat(const DiagramAnalysis& a) {
+  std::string s = fmt::format(
+      "# bijam diagram: Furnas' 2D limits for delta -> 0 with phi_mono = {:.6f}\n"
+      "# large: phi_mono/(1 - X_S) (shown while below 1); small: phi_mono/(phi_mono + (1 -\n"
+      "# phi_mono) X_S); model: the large limit below their crossing X_S* = {:.6f}, the "
+      "small one above\n# columns: 1 X_S  2 large  3 small  4 model\n",
+      a.phi_mono, a.furnas_xs);
+  for (int k = 0; k <= 400; ++k) {
+    const double x = k / 400.0;
+    const double large = x < 1.0 ? furnas_large_limit(x, a.phi_mono) : nan;
+    const double small = furnas_small_limit(x, a.phi_mono);
+    s += fmt::format("{} {} {} {}\n", dat(x), dat(large <= 1.0 ? large : nan), dat(small),
+                     dat(x < a.furnas_xs ? large : small));
+  }
+  return s;
+}
+
+std::string features_dat(const DiagramAnalysis& a) {
+  const DiagramGrid& g = a.grid;
+  std::string s = "# bijam diagram: local minima of phi_J1 outside the two-transition region, "
+                  "and its maximum\n# columns: 1 kind  2 delta  3 X_S  4 f_n  5 phi_J1\n";
+  for (const Extremum& m : a.minima)
+    s += fmt::format("minimum {} {} {} {}\n", dat(m.x), dat(g.xs(m.x, m.y)), dat(g.fn(m.x, m.y)),
+                     dat(m.value));
+  const Extremum& m = a.maximum;
+  s += fmt::format("maximum {} {} {} {}\n", dat(m.x), dat(g.xs(m.x, m.y)), dat(g.fn(m.x, m.y)),
+                   dat(m.value));
+  return s;
+}
+
+std::string values_gp(const DiagramAnalysis& a) {
+  const EmergingPoint& e = a.emerging;
+  double y_hi = a.phi_hi;
+  // The Furnas model peaks at its crossing; the figure should show the peak.
+  y_hi = std::max(y_hi, furnas_large_limit(a.furnas_xs, a.phi_mono));
+  return fmt::format("# The numbers the figure scripts use, written by bijam diagram.\n"
+                     "found = {}            # 1 when there is a second-transition region\n"
+                     "xs_star = {}\nxs_star_err = {}\ndelta_star = {}\ndelta_star_err = {}\n"
+                     "xs_lo = {}\nxs_hi = {}\ndelta_lo = {}\ndelta_hi = {}\n"
+                     "phi_lo = {}\nphi_hi = {}\nsurf_lo = {}\nsurf_hi = {}\nfurnas_hi = {}\n"
+                     "phi_mono = {}\nfurnas_xs = {}\nn_delta = {}\n",
+                     e.found ? 1 : 0, dat(e.found ? e.xs : 0.0), dat(e.found ? e.xs_error : 0.0),
+                     dat(e.found ? e.delta : 0.0), dat(e.found ? e.delta_error : 0.0), dat(a.xs_lo),
+                     dat(a.xs_hi), dat(a.delta_lo), dat(a.delta_hi), dat(a.phi_lo), dat(a.phi_hi),
+                     dat(a.surf_lo), dat(a.surf_hi), dat(y_hi), dat(a.phi_mono), dat(a.furnas_xs),
+                     a.grid.delta.size());
+}
+
+// --- gnuplot scripts ------------------------------------------------------------------
+
+const char* common_gp =
+    R"(# Shared by the figure scripts: the terminal and the palette. A script sets width
+# and height, then loads this file and values.gp.
+if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
+  set terminal pngcairo enhanced size width, height font "Sans,12"
+} else {
+  set terminal png enhanced size width, height
+}
+set datafile missing "NaN"
+set palette defined (0 '#30123b', 1 '#4686fb', 2 '#1be5b5', 3 '#a4fc3c', 4 '#fbb938', \
+                     5 '#e4460a', 6 '#7a0403')
+set grid front lc rgb '#80808080'
+)";
+
+// A map of one column of surface.dat over (X_S, delta), with the emerging point dashed.
+// Used by the phi_J map and the three fraction panels.
+const char* map_setup = R"(set view map
+set xlabel 'X_S'
+set ylabel '{/Symbol d}'
+set xrange [xs_lo:xs_hi]
+set yrange [delta_lo:delta_hi]
+unset grid
+)";
+
+std::string fig1c_gp() {
+  return std::string("# Fig. 1c: phi_J1 over (X_S, delta) with contours, the measured points,\n"
+                     "# lines of constant N_S/N_L and the emerging point.\n"
+                     "width = 1100; height = 850\nload 'common.gp'\nload 'values.gp'\n"
+                     "set output 'fig1c_map.png'\n") +
+         map_setup + R"(set zrange [surf_lo:surf_hi]
+set cbrange [surf_lo:surf_hi]
+set cblabel '{/Symbol f}_{J1} (interpolated)'
+set title 'Jamming diagram: {/Symbol f}_{J1} over (X_S, {/Symbol d})'
+# Contour lines into a datablock, then drawn over the colour map.
+set contour base
+set cntrparam levels auto 12
+unset surface
+set table $contours
+splot 'surface.dat' using 2:1:4 with lines notitle
+unset table
+unset contour
+set surface
+if (found) {
+  set arrow 1 from xs_lo, delta_star to xs_star, delta_star nohead dt 2 lw 2.5 lc 'black' front
+  set arrow 2 from xs_star, delta_lo to xs_star, delta_star nohead dt 2 lw 2.5 lc 'black' front
+  set label 1 sprintf('emerging point (%.3f, %.3f)', xs_star, delta_star) at xs_star, delta_star right offset -1, -1 front
+}
+set bmargin 7
+set style textbox opaque noborder
+set key at screen 0.45, 0.06 center center horizontal maxrows 2 box opaque samplen 2.5
+splot 'surface.dat' using 2:1:4 with pm3d notitle, \
+      $contours using 1:2:(surf_lo) with lines lc 'black' lw 0.7 notitle, \
+      $contours using 1:2:(surf_lo):(sprintf('%.3f', $3)) every 60::30 with labels font ',8' notitle, \
+      'iso.dat' using 3:2:(surf_lo) with lines dt 4 lw 1.8 lc 'red' title 'N_S/N_L = const', \
+      'iso_labels.dat' using 1:2:(surf_lo):3 with labels boxed tc 'red' font ',9' notitle, \
+      'points.dat' using 2:1:(surf_lo) with points pt 6 ps 1.4 lw 1.5 lc 'black' title 'first transition', \
+      'points.dat' using 2:1:($10 > 0 ? surf_lo : NaN) with points pt 9 ps 1.6 lc 'red' title 'second (most runs)', \
+      'features.dat' using ((strcol(1) eq 'minimum') ? $3 : NaN):2:(surf_lo) with points pt 2 ps 3 lw 3 lc rgb '#ff00ff' title 'minima', \
+      'features.dat' using ((strcol(1) eq 'maximum') ? $3 : NaN):2:(surf_lo) with points pt 12 ps 3 lw 3 lc rgb '#ff00ff' title 'maximum'
+)";
+}
+
+std::string fig1a_gp() {
+  return R"(# Fig. 1a: the phi_J1 surface over (X_S, delta) with the measured points of both transitions.
+width = 1100; height = 850
+load 'common.gp'
+load 'values.gp'
+set output 'fig1a_surface.png'
+set title 'Jamming diagram: interpolated {/Symbol f}_{J1} and measured points'
+set xlabel 'X_S'
+set ylabel '{/Symbol d}'
+set zlabel '{/Symbol f}_J' rotate by 90
+set xrange [xs_lo:xs_hi]
+set yrange [delta_lo:delta_hi]
+set zrange [phi_lo:phi_hi]
+set cbrange [surf_lo:surf_hi]
+set cblabel '{/Symbol f}_{J1}'
+set view 58, 215
+# No depthorder: it would hide the measured points lying on the surface; gnuplot's
+# automatic scan order draws a single-valued surface back to front by itself.
+set pm3d border lc rgb '#00000000' lw 0.1
+set xyplane relative 0
+set key top left box opaque
+splot 'surface.dat' using 2:1:4 every 4:4 with pm3d notitle, \
+      'points.dat' using 2:1:12 with points pt 7 ps 1.1 lc 'black' title 'first transition', \
+      'points.dat' using 2:1:14 with points pt 9 ps 1.4 lc 'red' title 'second transition'
+)";
+}
+
+std::string fig1b_gp() {
+  return R"(# Fig. 1b: phi_J against X_S for each size ratio: the interpolated first-transition
+# line, the measured first and second transitions with standard deviations over realisations.
+width = 1100; height = 800
+load 'common.gp'
+load 'values.gp'
+set output 'fig1b_phi_vs_xs.png'
+set title '{/Symbol f}_J against X_S per size ratio (colour: {/Symbol d})'
+set xlabel 'X_S'
+set ylabel '{/Symbol f}_J'
+set xrange [xs_lo:xs_hi]
+set yrange [phi_lo - 0.005:phi_hi + 0.005]
+set cbrange [delta_lo:delta_hi]
+set cblabel '{/Symbol d}'
+if (found) {
+  set arrow 1 from xs_star, graph 0 to xs_star, graph 1 nohead dt 2 lw 2 lc 'black'
+  set label 1 sprintf('X_S^* = %.3f', xs_star) at xs_star, graph 0.96 right offset -0.5, 0
+}
+set key below horizontal box
+plot 'slices.dat' using 2:4:1 with lines lw 1.5 lc palette notitle, \
+     'points.dat' using 2:12:13:1 with yerrorbars pt 7 ps 1.0 lc palette title 'first transition', \
+     'points.dat' using 2:14:1 with lines dt 2 lw 1.5 lc palette notitle, \
+     'points.dat' using 2:14:15:1 with yerrorbars pt 9 ps 1.4 lc palette title 'second transition'
+)";
+}
+
+std::string fig2_gp() {
+  return std::string(
+             "# Fig. 2: fractions of the disks in the backbone (Z >= 4) over (X_S, delta):\n"
+             "# n_L1 and n_S1 at the first transition, n_S2 - n_S1 at the second.\n"
+             "width = 1800; height = 600\nload 'common.gp'\nload 'values.gp'\n"
+             "set output 'fig2_fractions.png'\n") +
+         map_setup + R"(set size ratio 1
+if (found) {
+  set arrow 1 from xs_lo, delta_star to xs_star, delta_star nohead dt 2 lw 2.5 lc 'white' front
+  set arrow 2 from xs_star, delta_lo to xs_star, delta_star nohead dt 2 lw 2.5 lc 'white' front
+}
+set multiplot layout 1, 3
+set cbrange [0:1]
+set title '(a) n_{L1}: large disks in the backbone at the first transition'
+splot 'surface.dat' using 2:1:5 with pm3d notitle, \
+      'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
+set title '(b) n_{S1}: small disks in the backbone at the first transition'
+splot 'surface.dat' using 2:1:6 with pm3d notitle, \
+      'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
+set title '(c) n_{S2} - n_{S1} (0 where one transition)'
+set cbrange [0:*]
+splot 'surface.dat' using 2:1:7 with pm3d notitle, \
+      'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
+unset multiplot
+)";
+}
+
+std::string figs3_gp() {
+  return R"(# Fig. S3: the mean overlap <alpha> (in large-disk diameters) at the first and second
+# transitions against X_S, standard deviations over realisations.
+width = 1100; height = 800
+load 'common.gp'
+load 'values.gp'
+set output 'figS3_overlap.png'
+set title 'Mean overlap at the transitions (colour: {/Symbol d})'
+set xlabel 'X_S'
+set ylabel '<{/Symbol a}> / d_L'
+set logscale y
+set format y '10^{%L}'
+set xrange [xs_lo:xs_hi]
+set cbrange [delta_lo:delta_hi]
+set cblabel '{/Symbol d}'
+if (found) {
+  set arrow 1 from xs_star, graph 0 to xs_star, graph 1 nohead dt 2 lw 2 lc 'black'
+}
+# On the log scale a lower bar is held at a tenth of the mean.
+lower(m, s) = (m - s > 0.1 * m) ? m - s : 0.1 * m
+set key below horizontal box
+plot 'points.dat' using 2:($20 > 0 ? $20 : NaN):(lower($20, $21)):($20 + $21):1 with yerrorbars pt 7 ps 1.0 lc palette title 'first transition', \
+     'points.dat' using 2:($22 > 0 ? $22 : NaN):(lower($22, $23)):($22 + $23):1 with yerrorbars pt 9 ps 1.4 lc palette title 'second transition'
+)";
+}
+
+std::string figs4_gp() {
+  return R"(# Fig. S4: the measured phi_J against X_S for every size ratio, with Furnas' 2D limits.
+width = 1100; height = 800
+load 'common.gp'
+load 'values.gp'
+set output 'figS4_furnas.png'
+set title sprintf('Furnas 2D limits ({/Symbol f}_{mono} = %.4f) against the data (colour: {/Symbol d})', phi_mono)
+set xlabel 'X_S'
+set ylabel '{/Symbol f}_J'
+set xrange [0:1]
+set yrange [phi_lo - 0.01:furnas_hi + 0.01]
+set cbrange [delta_lo:delta_hi]
+set cblabel '{/Symbol d}'
+set arrow 1 from furnas_xs, graph 0 to furnas_xs, graph 1 nohead dt 3 lw 1.5 lc 'black'
+set label 1 sprintf('Furnas X_S^* = %.4f', furnas_xs) at furnas_xs, graph 0.05 offset 0.5, 0
+if (found) {
+  set arrow 2 from xs_star, graph 0 to xs_star, graph 1 nohead dt 2 lw 1.5 lc 'red'
+  set label 2 sprintf('emerging X_S^* = %.3f', xs_star) at xs_star, graph 0.10 offset 0.5, 0 tc 'red'
+}
+set key below horizontal maxrows 2 box
+plot 'furnas.dat' using 1:4 with lines lw 2.5 lc 'black' title 'Furnas model', \
+     'furnas.dat' using 1:2 with lines dt 3 lw 1.2 lc 'gray40' title '{/Symbol f}_{mono}/(1 - X_S)', \
+     'furnas.dat' using 1:3 with lines dt 4 lw 1.2 lc 'gray40' title '{/Symbol f}_{mono}/({/Symbol f}_{mono} + (1 - {/Symbol f}_{mono}) X_S)', \
+     'points.dat' using 2:12:13:1 with yerrorbars pt 7 ps 1.0 lc palette title 'first transition', \
+     'points.dat' using 2:14:15:1 with yerrorbars pt 9 ps 1.4 lc palette title 'second transition'
+)";
+}
+
+} // namespace
+
+std::vector<DiagramFigure> figures() {
+  return {
+      {"fig1a_surface.gp", "fig1a_surface.png", "Fig. 1a: the phi_J surface",
+       "The interpolated phi_J1 over (X_S, delta) with the measured grid averages: black "
+       "circles the first transition, red triangles the second (runs that found one)."},
+      {"fig1c_map.gp", "fig1c_map.png", "Fig. 1c: contour map",
+       "Colour map and contours of the interpolated phi_J1; black circles: measured first "
+       "transitions; red triangles: grid points where most realisations found a second "
+       "transition; red dash-dotted: lines of constant N_S/N_L (labelled with the ratio); "
+       "black dashed: the emerging point; magenta crosses and diamond: the local minima "
+       "outside the two-transition region and the maximum."},
+      {"fig1b_phi_vs_xs.gp", "fig1b_phi_vs_xs.png", "Fig. 1b: phi_J against X_S",
+       "For each size ratio (colour), the interpolated first-transition line (solid), the "
+       "measured first (circles) and second (triangles, dashed) transitions with standard "
+       "deviations over realisations; dashed vertical: X_S* of the emerging point."},
+      {"fig2_fractions.gp", "fig2_fractions.png", "Fig. 2: backbone fractions",
+       "Interpolated fractions of large (a) and small (b) disks with Z >= 4 at the first "
+       "transition, and (c) the residual n_S2 - n_S1 at the second (0 where a run found one "
+       "transition); white dashed: the emerging point."},
+      {"figS3_overlap.gp", "figS3_overlap.png", "Fig. S3: mean overlap",
+       "<alpha> at the first (circles) and second (triangles) transitions against X_S, "
+       "coloured by delta, standard deviations over realisations (a lower bar is held at "
+       "a tenth of the mean on the log scale); dashed: X_S*."},
+      {"figS4_furnas.gp", "figS4_furnas.png", "Fig. S4: Furnas limits",
+       "Measured phi_J of both transitions for every size ratio against Furnas' 2D model "
+       "(black: the large-disk limit below the crossing, the mixed limit above; grey: each "
+       "limit continued); dotted: the Furnas crossing, red dashed: the emerging X_S*."},
+  };
+}
+
+std::map<std::string, std::string> figure_files(const DiagramInput& input,
+                                                const DiagramAnalysis& a) {
+  std::string iso_labels;
+  std::map<std::string, std::string> files = {
+      {"points.dat", points_dat(input, a)}, {"surface.dat", surface_dat(a)},
+      {"slices.dat", slices_dat(a)},        {"iso.dat", iso_dat(a, iso_labels)},
+      {"furnas.dat", furnas_dat(a)},        {"features.dat", features_dat(a)},
+      {"values.gp", values_gp(a)},          {"common.gp", common_gp},
+      {"fig1a_surface.gp", fig1a_gp()},     {"fig1c_map.gp", fig1c_gp()},
+      {"fig1b_phi_vs_xs.gp", fig1b_gp()},   {"fig2_fractions.gp", fig2_gp()},
+      {"figS3_overlap.gp", figs3_gp()},     {"figS4_furnas.gp", figs4_gp()},
+  };
+  files["iso_labels.dat"] = iso_labels;
+  return files;
+}
+
+} // namespace bijam::diagram
