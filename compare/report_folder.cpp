@@ -1,5 +1,6 @@
 #include "compare/report_folder.hpp"
 
+#include "io/atomic_file.hpp"
 #include "packing/error.hpp"
 
 #include <fmt/format.h>
@@ -78,11 +79,8 @@ void publish_report_folder(const fs::path& target,
 }
 
 void write_report_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out)
-    throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+  // Synced like every other output, so the folder's rename publishes data on disk.
+  write_text_atomically(path.string(), text);
 }
 
 } // namespace bijam

@@ -21,7 +21,8 @@ std::filesystem::path check_report_folder(const std::string& output, const std::
 void publish_report_folder(const std::filesystem::path& target,
                            const std::function<void(const std::filesystem::path& temp)>& build);
 
-// Writes a text file (inside a folder that is being built); throws on failure.
+// Writes a text file inside a folder that is being built (write_text_atomically, so it
+// is on disk before the folder is renamed); throws InputError on failure.
 void write_report_file(const std::filesystem::path& path, const std::string& text);
 
 } // namespace bijam
