@@ -1,6 +1,7 @@
 #include "app/converge_command.hpp"
 
 #include "app/run_command.hpp"
+#include "app/study_arguments.hpp"
 #include "compare/convergence.hpp"
 #include "compare/convergence_file.hpp"
 #include "compare/convergence_report.hpp"
@@ -32,60 +33,6 @@ namespace fs = std::filesystem;
   throw InputError(what);
 }
 
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> out;
-  std::string item;
-  for (char c : text) {
-    if (c == sep) {
-      out.push_back(item);
-      item.clear();
-    } else if (c != ' ') {
-      item += c;
-    }
-  }
-  out.push_back(item);
-  return out;
-}
-
-std::uint64_t whole_number(const std::string& s, const std::string& list) {
-  std::uint64_t v = 0;
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
-  if (s.empty() || ec != std::errc() || ptr != end)
-    bad(fmt::format("--seeds '{}': '{}' is not a whole number from 0 to 2^64 - 1; give seeds "
-                    "as a list of numbers and ranges, e.g. 1-3 or 1,4,7-9",
-                    list, s));
-  return v;
-}
-
-// "1-3", "1,4,7-9": every seed once, in the order given.
-std::vector<std::uint64_t> parse_seeds(const std::string& text) {
-  constexpr std::uint64_t most = 10000;
-  std::vector<std::uint64_t> seeds;
-  std::set<std::uint64_t> seen;
-  for (const std::string& item : split(text, ',')) {
-    if (item.empty())
-      bad(fmt::format("--seeds '{}' has an empty item; give e.g. 1-3 or 1,4,7-9", text));
-    const auto dash = item.find('-');
-    const std::uint64_t lo = whole_number(item.substr(0, dash), text);
-    const std::uint64_t hi =
-        dash == std::string::npos ? lo : whole_number(item.substr(dash + 1), text);
-    if (hi < lo)
-      bad(fmt::format("--seeds '{}': the range {} runs backwards; write it {}-{}", text, item, hi,
-                      lo));
-    if (hi - lo >= most || seeds.size() + (hi - lo) >= most)
-      bad(fmt::format("--seeds '{}' asks for more than {} seeds", text, most));
-    for (std::uint64_t s = lo;; ++s) {
-      if (!seen.insert(s).second)
-        bad(fmt::format("--seeds '{}' names seed {} twice", text, s));
-      seeds.push_back(s);
-      if (s == hi)
-        break;
-    }
-  }
-  return seeds;
-}
-
 struct Rate {
   double value;
   std::string text; // as typed, handed to `bijam run --rate`
@@ -93,7 +40,7 @@ struct Rate {
 
 std::vector<Rate> parse_rates(const std::string& text) {
   std::vector<Rate> rates;
-  for (const std::string& item : split(text, ',')) {
+  for (const std::string& item : split_list(text, ',')) {
     double v = 0.0;
     const char* end = item.data() + item.size();
     const auto [ptr, ec] = std::from_chars(item.data(), end, v);
@@ -111,7 +58,7 @@ std::vector<Rate> parse_rates(const std::string& text) {
 
 std::vector<std::string> parse_dampings(const std::string& text) {
   std::vector<std::string> out;
-  for (const std::string& item : split(text, ',')) {
+  for (const std::string& item : split_list(text, ',')) {
     if (!damping_regime_names.contains(item))
       bad(fmt::format("--damping '{}': unknown regime '{}'; allowed are {}, or both as {},{}", text,
                       item, damping_regime_names.names_text(),
@@ -170,13 +117,6 @@ struct TaskInfo {
   double rate;
 };
 
-std::string default_report_folder(const std::string& output) {
-  fs::path p(output);
-  if (p.has_extension())
-    return p.replace_extension().string();
-  return output + ".report";
-}
-
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v)
@@ -227,11 +167,6 @@ nlohmann::json line_json(const ConvergenceLine& l) {
           {"limit_difference_error",
            compared && f.established ? number(l.limit_difference_error) : nlohmann::json(nullptr)},
           {"verdict", l.verdict}};
-}
-
-std::string duration(double s) {
-  const auto t = static_cast<long>(s + 0.5);
-  return t >= 60 ? fmt::format("{}m{:02d}s", t / 60, t % 60) : fmt::format("{:.1f}s", s);
 }
 
 } // namespace
@@ -410,8 +345,8 @@ int ConvergeCommand::execute() const {
     std::cout << fmt::format("{}: {} runs ({} already done, {} run now, {} failed, {} not "
                              "converged) in {}; report in {}\n",
                              output_, analysis.runs, outcome.already_done, outcome.ran,
-                             analysis.failed, analysis.unconverged, duration(outcome.wall_seconds),
-                             folder.string());
+                             analysis.failed, analysis.unconverged,
+                             duration_text(outcome.wall_seconds), folder.string());
     for (const std::string& line : convergence_table(analysis))
       std::cout << line << '\n';
     for (const std::string& n : analysis.notes)

@@ -4,6 +4,7 @@
 #include "app/export_command.hpp"
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
+#include "app/scaling_command.hpp"
 #include "app/sweep_commands.hpp"
 #include "dem/instability.hpp"
 #include "packing/error.hpp"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   bijam::app::ExportCommand export_command(app);
   bijam::app::RenderCommand render(app);
   bijam::app::ConvergeCommand converge(app);
+  bijam::app::ScalingCommand scaling(app);
   bijam::app::CompareCommand compare(app);
 
   std::string commands;
@@ -90,6 +92,8 @@ int main(int argc, char** argv) {
       return render.execute();
     if (converge.command()->parsed())
       return converge.execute();
+    if (scaling.command()->parsed())
+      return scaling.execute();
     if (compare.command()->parsed())
       return compare.execute();
     return fail(2, "no command given; commands are: " + commands);

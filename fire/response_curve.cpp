@@ -21,7 +21,9 @@ Trace response_above(QuasiStaticDriver& driver, const RecordedBranch& branch, st
                      const NetworkOptions& network, Trace* small_trace) {
   Trace out{name, {}};
   const double phi = branch.trace.states[index].phi;
-  for (double dphi : dphis) {
+  std::vector<double> with_start{0.0};
+  with_start.insert(with_start.end(), dphis.begin(), dphis.end());
+  for (double dphi : with_start) {
     if (phi + dphi >= max_response_phi)
       break;
     driver.restore(branch, index);

@@ -11,7 +11,8 @@ namespace bijam {
 // n values from lo to hi, equally spaced in log (lo alone for n = 1).
 std::vector<double> log_spaced(double lo, double hi, std::size_t n);
 
-// The response of a stored state to compression: for each dphi, the state at
+// The response of a stored state to compression: the stored state itself first
+// (dphi = 0, the reference the response is measured from), then for each dphi the state at
 // branch[index] (a transition state) compressed affinely to its phi + dphi and
 // minimised, each from the stored state afresh (not from the previous point, so
 // the points are independent and none inherits another's path). `small` adds, for

@@ -99,20 +99,20 @@ TEST_CASE("response above J1: fresh minimisations from the stored state at log-s
   const RunResult r = run_fire(mixture_50_50(128, 2, "harmonic"), s);
   REQUIRE(r.transitions.count >= 1);
   const Trace& above = branch(r, "above_J1");
-  REQUIRE(above.states.size() == 4);
+  REQUIRE(above.states.size() == 5); // the stored state, then one per dphi
   const double phi_s = branch(r, "quench").states[r.transitions.index_j1].phi;
   const std::vector<double> dphi = log_spaced(1e-3, 1e-1, 4);
   CHECK(dphi[1] == Approx(1e-3 * std::pow(100.0, 1.0 / 3.0)));
-  for (std::size_t k = 0; k < above.states.size(); ++k) {
-    CHECK(above.states[k].phi == Approx(phi_s + dphi[k]).epsilon(1e-12));
-    if (k > 0) {
-      CHECK(above.states[k].pressure > above.states[k - 1].pressure);
-      CHECK(above.states[k].z_backbone >= above.states[k - 1].z_backbone);
-    }
+  CHECK(above.states[0].phi == phi_s);
+  CHECK(above.states[0].pressure == Approx(r.state_j1->observables.pressure));
+  for (std::size_t k = 1; k < above.states.size(); ++k) {
+    CHECK(above.states[k].phi == Approx(phi_s + dphi[k - 1]).epsilon(1e-12));
+    CHECK(above.states[k].pressure > above.states[k - 1].pressure);
+    CHECK(above.states[k].z_backbone >= above.states[k - 1].z_backbone);
   }
   // Harmonic: P grows linearly with dphi well above phi_J (within 15 % over a decade).
   const double slope =
-      std::log(above.states[3].pressure / above.states[2].pressure) / std::log(dphi[3] / dphi[2]);
+      std::log(above.states[4].pressure / above.states[3].pressure) / std::log(dphi[3] / dphi[2]);
   CHECK(slope == Approx(1.0).margin(0.15));
 }
 

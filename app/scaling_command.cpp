@@ -1,0 +1,305 @@
+#include "app/scaling_command.hpp"
+
+#include "app/run_command.hpp"
+#include "app/study_arguments.hpp"
+#include "backbone/run_record.hpp"
+#include "compare/render.hpp"
+#include "compare/report_folder.hpp"
+#include "compare/scaling.hpp"
+#include "compare/scaling_file.hpp"
+#include "compare/scaling_report.hpp"
+#include "packing/error.hpp"
+#include "sweeps/batch_runner.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace bijam::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void bad(const std::string& what) {
+  throw InputError(what);
+}
+
+std::vector<std::size_t> parse_sizes(const std::string& text) {
+  std::vector<std::size_t> out;
+  for (const std::string& item : split_list(text, ',')) {
+    std::size_t v = 0;
+    const char* end = item.data() + item.size();
+    const auto [ptr, ec] = std::from_chars(item.data(), end, v);
+    if (item.empty() || ec != std::errc() || ptr != end || v < 16 || v > 1'000'000)
+      bad(fmt::format("--sizes '{}': '{}' is not a number of disks from 16 to 1000000; give "
+                      "e.g. 256,512,1024,2048",
+                      text, item));
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      bad(fmt::format("--sizes '{}' names N = {} twice", text, v));
+    out.push_back(v);
+  }
+  if (out.size() > 64)
+    bad(fmt::format("--sizes '{}' names more than 64 sizes", text));
+  return out;
+}
+
+std::vector<std::string> parse_protocols(const std::string& text) {
+  std::vector<std::string> out;
+  for (const std::string& item : split_list(text, ',')) {
+    if (item != "quench" && item != "decompress")
+      bad(fmt::format("--protocols '{}': unknown protocol '{}'; allowed are quench, decompress, "
+                      "or both as quench,decompress",
+                      text, item));
+    if (std::find(out.begin(), out.end(), item) != out.end())
+      bad(fmt::format("--protocols '{}' names {} twice", text, item));
+    out.push_back(item);
+  }
+  return out;
+}
+
+// The options scaling sets itself for every run.
+void refuse_owned(const std::vector<std::string>& extras) {
+  const std::pair<const char*, const char*> owned[] = {
+      {"--backend", "scaling runs the FIRE backend"},
+      {"--seed", "give the seeds with --seeds, e.g. --seeds 1-5"},
+      {"-N", "give the sizes with --sizes, e.g. --sizes 256,512,1024"},
+      {"--protocol", "give the protocols with --protocols, e.g. --protocols quench,decompress"},
+      {"--above-points", "give it as scaling's own --above-points"},
+      {"--init", "a stored configuration has one N; scaling makes its own random starts"},
+  };
+  for (const std::string& e : extras)
+    for (const auto& [name, why] : owned)
+      if (e == name || e.rfind(std::string(name) + "=", 0) == 0)
+        bad(fmt::format("{}: {}", name, why));
+}
+
+} // namespace
+
+ScalingCommand::ScalingCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "scaling", "Finite-size and critical scaling: FIRE runs over N, seeds and protocols "
+                 "(quench, decompress) with fresh minimisations above each transition; "
+                 "phi_J(N) extrapolated to N -> infinity (nu free and fixed) and the exponents "
+                 "of P and Z_backbone - Z_iso above J1 (and of the excess over J2).");
+  command_->allow_extras();
+  command_->add_option("--sizes", sizes_, "numbers of disks N, comma-separated, each 16-1000000")
+      ->capture_default_str();
+  command_->add_option("--seeds", seeds_, "seeds as numbers and ranges, e.g. 1-5 or 1,4,7-9")
+      ->capture_default_str();
+  command_->add_option("--protocols", protocols_, "FIRE protocols: quench, decompress or both")
+      ->capture_default_str();
+  command_
+      ->add_option("--above-points", above_points_,
+                   "minimisations at log-spaced dphi in [1e-6, 1e-1] above each transition, "
+                   "3 to 1000")
+      ->capture_default_str();
+  command_->add_option("--nu", nu_, "the fixed nu of the second N -> infinity fit, in (0, 10]")
+      ->capture_default_str();
+  command_
+      ->add_option(
+          "--exponent-min-n", exponent_min_n_,
+          "exponents are averaged over the runs with at least this N (if none: the largest N)")
+      ->capture_default_str();
+  command_
+      ->add_option("--z-fit-min", z_fit_min_,
+                   "Z_backbone - Z_iso is fitted from this dphi up, in [1e-8, 1e-2]")
+      ->capture_default_str();
+  command_
+      ->add_option("-o,--output", output_,
+                   "the study's HDF5 file; finished runs are kept in OUTPUT.parts/")
+      ->required();
+  command_->add_option("--report", report_,
+                       "the report folder (default: OUTPUT without its extension)");
+  command_->add_option("--jobs", jobs_, "runs at a time (default: the number of cores)");
+  command_->add_flag("--resume", resume_,
+                     "reuse the finished runs in OUTPUT.parts/ (and replace OUTPUT): run only "
+                     "what is missing");
+  command_->add_flag("--json", json_, "print one JSON object on stdout instead of the table");
+  command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  command_->footer(
+      "Every other option is a 'bijam run' option (bijam run --help): the composition "
+      "(--delta and --xs or --fn), --contact, thresholds, FIRE tolerances. Exit status: 0 done; "
+      "2 bad input (one line on stderr, nothing written); 3 done, but some run failed or did "
+      "not converge (said in the table, OUTPUT and the report); 1 any other failure.");
+}
+
+int ScalingCommand::execute() const {
+  // Everything is checked before the first run starts.
+  const std::vector<std::size_t> sizes = parse_sizes(sizes_);
+  const std::vector<std::uint64_t> seeds = parse_seeds(seeds_);
+  const std::vector<std::string> protocols = parse_protocols(protocols_);
+  if (above_points_ < 3 || above_points_ > 1000)
+    bad(fmt::format("--above-points = {} must lie in [3, 1000]: a power law needs 3 points",
+                    above_points_));
+  if (!(nu_ > 0.0 && nu_ <= 10.0))
+    bad(fmt::format("--nu = {} must lie in (0, 10]", nu_));
+  if (!(z_fit_min_ >= 1e-8 && z_fit_min_ <= 1e-2))
+    bad(fmt::format("--z-fit-min = {} must lie in [1e-8, 1e-2]", z_fit_min_));
+  const std::vector<std::string> extras = command_->remaining();
+  refuse_owned(extras);
+
+  std::vector<BatchTask> tasks;
+  struct Info {
+    std::size_t n;
+    std::uint64_t seed;
+    std::string protocol;
+  };
+  std::vector<Info> info;
+  // Largest N first, so that parallel jobs do not end waiting for one long run.
+  std::vector<std::size_t> largest_first = sizes;
+  std::sort(largest_first.rbegin(), largest_first.rend());
+  for (std::size_t n : largest_first)
+    for (const std::string& p : protocols)
+      for (std::uint64_t s : seeds) {
+        BatchTask b;
+        b.arguments = extras;
+        b.arguments.insert(b.arguments.end(), {"--backend", "fire", "-N", std::to_string(n),
+                                               "--seed", std::to_string(s), "--protocol", p,
+                                               "--above-points", std::to_string(above_points_)});
+        b.name = fmt::format("{}-N{}-seed{}", p, n, s);
+        try {
+          b.spec = run_spec_from_arguments(b.arguments);
+        } catch (const InputError& e) {
+          bad(fmt::format("the runs at N = {}: {}", n, e.what()));
+        }
+        b.cost_class = p;
+        b.cost = static_cast<double>(n);
+        tasks.push_back(std::move(b));
+        info.push_back({n, s, p});
+      }
+
+  const std::string parts = output_ + ".parts";
+  check_output_writable(output_);
+  std::error_code ec;
+  if (fs::exists(output_, ec)) {
+    if (!is_scaling_file(output_))
+      bad(fmt::format("{} exists and is not a bijam scaling file; choose another output", output_));
+    if (!resume_)
+      bad(fmt::format("{} already exists: pass --resume to reuse its finished runs (in {}) and "
+                      "replace it, or choose another output",
+                      output_, parts));
+  }
+  if (fs::exists(parts, ec)) {
+    if (!fs::is_directory(parts, ec))
+      bad(fmt::format("{} exists and is not a folder", parts));
+    if (!resume_)
+      bad(fmt::format("{} holds the runs of an earlier study: pass --resume to reuse them, or "
+                      "remove it",
+                      parts));
+  }
+  const std::string report = report_.empty() ? default_report_folder(output_) : report_;
+  const fs::path folder = check_report_folder(report, scaling_report_marker);
+  if (folder == fs::absolute(parts).lexically_normal())
+    bad(fmt::format("the report folder {} is the parts folder; choose another --report", report));
+  if (find_gnuplot().empty())
+    bad("gnuplot is not installed (not found on PATH); the report's figures need it (Debian: "
+        "apt-get install gnuplot-nox)");
+
+  BatchOptions batch;
+  batch.parts = parts;
+  batch.jobs = jobs_ > 0 ? jobs_ : std::max(1u, std::thread::hardware_concurrency());
+  batch.label = "scaling";
+  if (!quiet_)
+    batch.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  const BatchOutcome outcome = run_batch(tasks, batch);
+
+  std::vector<ScalingRun> runs;
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const Info& t = info[k];
+    if (!outcome.parts[k].empty())
+      runs.push_back(
+          finished_scaling_run(read_run_file(outcome.parts[k]), t.n, t.protocol, outcome.parts[k]));
+    else
+      runs.push_back(failed_scaling_run(t.n, t.seed, t.protocol, outcome.errors[k]));
+  }
+
+  ScalingStudy study;
+  const RunSpec& largest = tasks.front().spec;
+  study.delta = largest.request.composition.delta;
+  study.xs = largest.request.composition.xs;
+  study.fn = largest.request.composition.fn;
+  study.contact = largest.request.contact;
+  study.sizes = sizes;
+  study.seeds = seeds;
+  study.protocols = protocols;
+  study.run_arguments = extras;
+  std::string args;
+  for (const std::string& a : extras)
+    args += " " + a;
+  study.command = fmt::format("bijam scaling --sizes {} --seeds {} --protocols {} --above-points "
+                              "{} -o {}{}",
+                              sizes_, seeds_, protocols_, above_points_, output_, args);
+  study.j1_resolution = largest.fire.j1_resolution;
+  study.j2_resolution = largest.fire.j2_resolution;
+
+  ScalingOptions options;
+  options.fixed_nu = nu_;
+  options.exponent_min_n = exponent_min_n_;
+  options.z_fit_min = z_fit_min_;
+  const ScalingAnalysis analysis = analyse_scaling(study, runs, options);
+  write_scaling_file(output_, study, runs, analysis, options);
+  write_scaling_report(folder, output_, study, runs, analysis, options);
+
+  if (json_) {
+    const auto number = [](double x) {
+      return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+    };
+    const auto size_fit = [&](const FiniteSizeFit& f) {
+      return nlohmann::json{{"ok", f.ok},
+                            {"nu", f.ok ? number(f.nu) : nlohmann::json(nullptr)},
+                            {"phi_inf", f.ok ? number(f.phi_inf) : nlohmann::json(nullptr)},
+                            {"phi_inf_error", f.ok ? number(f.phi_inf_error) : nlohmann::json()},
+                            {"reason", f.reason}};
+    };
+    nlohmann::json lines = nlohmann::json::array();
+    for (const TransitionScaling& l : analysis.lines) {
+      nlohmann::json n = nlohmann::json::array(), exps = nlohmann::json::object();
+      for (const SizeRow& r : l.sizes)
+        n.push_back({{"N", r.n},
+                     {"found", r.found},
+                     {"runs", r.runs},
+                     {"mean", r.found ? number(r.stat.mean) : nlohmann::json(nullptr)},
+                     {"std", r.found > 1 ? number(r.stat.std) : nlohmann::json(nullptr)}});
+      for (const ExponentLine& e : l.exponents)
+        exps[e.name] = {{"label", e.label},
+                        {"mean", e.mean.count ? number(e.mean.mean) : nlohmann::json(nullptr)},
+                        {"sem", e.mean.count ? number(e.mean.sem) : nlohmann::json(nullptr)},
+                        {"runs", e.mean.count},
+                        {"min_N", e.min_n_used}};
+      lines.push_back({{"transition", l.transition},
+                       {"protocol", l.protocol},
+                       {"sizes", n},
+                       {"free_nu", size_fit(l.free_nu)},
+                       {"fixed_nu", size_fit(l.fixed_nu)},
+                       {"exponents", exps}});
+    }
+    std::cout << nlohmann::json{{"output", output_},
+                                {"report", folder.string()},
+                                {"runs", analysis.runs},
+                                {"already_done", outcome.already_done},
+                                {"ran", outcome.ran},
+                                {"failed", analysis.failed},
+                                {"unconverged", analysis.unconverged},
+                                {"notes", analysis.notes},
+                                {"lines", lines}}
+                     .dump()
+              << '\n';
+  } else {
+    std::cout << fmt::format("{}: {} runs ({} already done, {} run now, {} failed, {} not "
+                             "converged) in {}; report in {}\n",
+                             output_, analysis.runs, outcome.already_done, outcome.ran,
+                             analysis.failed, analysis.unconverged,
+                             duration_text(outcome.wall_seconds), folder.string());
+    for (const std::string& line : scaling_table(analysis, options))
+      std::cout << line << '\n';
+  }
+  return analysis.failed + analysis.unconverged > 0 ? 3 : 0;
+}
+
+} // namespace bijam::app

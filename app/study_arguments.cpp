@@ -1,0 +1,86 @@
+#include "app/study_arguments.hpp"
+
+#include "packing/error.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <fmt/format.h>
+#include <set>
+
+namespace bijam::app {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) {
+  throw InputError(what);
+}
+
+std::uint64_t whole_number(const std::string& s, const std::string& list) {
+  std::uint64_t v = 0;
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc() || ptr != end)
+    bad(fmt::format("--seeds '{}': '{}' is not a whole number from 0 to 2^64 - 1; give seeds "
+                    "as a list of numbers and ranges, e.g. 1-3 or 1,4,7-9",
+                    list, s));
+  return v;
+}
+
+} // namespace
+
+std::vector<std::string> split_list(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : text) {
+    if (c == sep) {
+      out.push_back(item);
+      item.clear();
+    } else if (c != ' ') {
+      item += c;
+    }
+  }
+  out.push_back(item);
+  return out;
+}
+
+// "1-3", "1,4,7-9": every seed once, in the order given.
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  constexpr std::uint64_t most = 10000;
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const std::string& item : split_list(text, ',')) {
+    if (item.empty())
+      bad(fmt::format("--seeds '{}' has an empty item; give e.g. 1-3 or 1,4,7-9", text));
+    const auto dash = item.find('-');
+    const std::uint64_t lo = whole_number(item.substr(0, dash), text);
+    const std::uint64_t hi =
+        dash == std::string::npos ? lo : whole_number(item.substr(dash + 1), text);
+    if (hi < lo)
+      bad(fmt::format("--seeds '{}': the range {} runs backwards; write it {}-{}", text, item, hi,
+                      lo));
+    if (hi - lo >= most || seeds.size() + (hi - lo) >= most)
+      bad(fmt::format("--seeds '{}' asks for more than {} seeds", text, most));
+    for (std::uint64_t s = lo;; ++s) {
+      if (!seen.insert(s).second)
+        bad(fmt::format("--seeds '{}' names seed {} twice", text, s));
+      seeds.push_back(s);
+      if (s == hi)
+        break;
+    }
+  }
+  return seeds;
+}
+
+std::string default_report_folder(const std::string& output) {
+  std::filesystem::path p(output);
+  if (p.has_extension())
+    return p.replace_extension().string();
+  return output + ".report";
+}
+
+std::string duration_text(double s) {
+  const auto t = static_cast<long>(s + 0.5);
+  return t >= 60 ? fmt::format("{}m{:02d}s", t / 60, t % 60) : fmt::format("{:.1f}s", s);
+}
+
+} // namespace bijam::app
