@@ -2,12 +2,13 @@
 
 #include "app/run_command.hpp"
 #include "app/study_arguments.hpp"
-#include "backbone/run_record.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "compare/scaling.hpp"
 #include "compare/scaling_file.hpp"
 #include "compare/scaling_report.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/batch_runner.hpp"
 

@@ -1,7 +1,7 @@
 #include "compare/scaling_file.hpp"
 
-#include "backbone/run_record.hpp"
-#include "packing/hdf5_file.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/run_record.hpp"
 #include "packing/version.hpp"
 
 #include <filesystem>

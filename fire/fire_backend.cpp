@@ -62,6 +62,7 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
   if (s.protocol == FireProtocol::Quench) {
     p.set("quench_step", s.quench_step);
     p.set("quench_max_steps", static_cast<std::int64_t>(s.quench_max_steps));
+    p.set("quench_second_transition", s.quench_second_transition);
   }
   p.set("above_points", static_cast<std::int64_t>(s.above_points));
   if (s.above_points > 0) {
@@ -164,6 +165,10 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
       out.transitions.count = 1;
       out.transitions.phi_j1 = bracket.phi_j();
       out.transitions.index_j1 = *bracket.index_jammed;
+    } else {
+      out.warnings.push_back("the quench did not bracket phi_J: " + bracket.stop_reason);
+    }
+    if (bracket.bracketed && settings.quench_second_transition) {
       // The second transition: quasi-static compression of the J1 state to phi_max,
       // then the decompression protocol's n_S rule and bisection on that branch.
       RecordedBranch up{Trace{"compression", {}}, {}, {}};
@@ -186,8 +191,6 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
         branch_j2 = 1;
       }
       branches.push_back(std::move(up));
-    } else {
-      out.warnings.push_back("the quench did not bracket phi_J: " + bracket.stop_reason);
     }
   } else {
     driver.relax_at(request.phi_init);

@@ -35,6 +35,9 @@ struct FireSettings {
   // most minimisations the bracketing may take (it stops there, unbracketed).
   double quench_step = 1e-2;
   std::size_t quench_max_steps = 4000;
+  // Quench: look for the second transition above phi_J1 (a quasi-static compression
+  // of the J1 state to phi_max); false stops at phi_J1, as the literature's protocol.
+  bool quench_second_transition = true;
   // Response above each transition: this many log-spaced dphi in [above_min,
   // above_max], each a fresh minimisation from the stored transition state
   // (traces "above_J1", "above_J2"); 0 measures none.
