@@ -9,6 +9,7 @@
 #include "compare/scaling_report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
+#include "packing/contact_law.hpp"
 #include "packing/error.hpp"
 #include "sweeps/batch_runner.hpp"
 
@@ -225,7 +226,8 @@ int ScalingCommand::execute() const {
   study.delta = largest.request.composition.delta;
   study.xs = largest.request.composition.xs;
   study.fn = largest.request.composition.fn;
-  study.contact = largest.request.contact;
+  study.contact = contact_law_name(largest.request.contact);
+  study.pressure_exponent = contact_law_info(largest.request.contact).force_exponent;
   study.sizes = sizes;
   study.seeds = seeds;
   study.protocols = protocols;

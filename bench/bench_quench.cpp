@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       RunRequest r;
       r.composition = k.c;
       r.seed = seed;
-      r.contact = contact;
+      r.contact = contact_law_from_name(contact);
       FireSettings s;
       s.protocol = FireProtocol::Quench;
       s.quench_second_transition = false;

@@ -84,7 +84,7 @@ std::vector<ExponentLine> exponents_at(int k, const std::vector<const ScalingRun
   const double u_max = 2.0 * study.j1_resolution;
   std::vector<ExponentLine> lines;
   if (k == 1) {
-    ExponentLine p{"P", "P", study.contact == "hertz" ? 1.5 : 1.0, {}, {}, 0};
+    ExponentLine p{"P", "P", study.pressure_exponent, {}, {}, 0};
     ExponentLine z{"Z", "Z_backbone - Z_iso", 0.5, {}, {}, 0};
     for (const ScalingRun* r : runs) {
       const std::vector<ResponsePoint> pts = response_points(*r->result, "above_J1");

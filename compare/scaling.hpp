@@ -36,6 +36,8 @@ ScalingRun failed_scaling_run(std::size_t n, std::uint64_t seed, const std::stri
 struct ScalingStudy {
   double delta = 0.0, xs = 0.0, fn = 0.0; // of the largest N (realised)
   std::string contact;
+  // P ~ (phi - phi_J)^(force exponent of the law): 1 harmonic, 3/2 Hertz (O'Hern et al. 2003).
+  double pressure_exponent = 1.0;
   std::vector<std::size_t> sizes;
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> protocols;
