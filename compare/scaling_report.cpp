@@ -120,7 +120,7 @@ Figure size_figure(const ScalingStudy& study, const ScalingAnalysis& a, const Sc
   f.script =
       preamble(files, "phi_J against N^(-1/(2 nu)), N -> infinity at x = 0", 700 * panel_count,
                650) +
-      fmt::format("set xrange [0:{}]\nset samples 200\n"
+      fmt::format("set xrange [0:{}]\nset samples 200\nset key below vertical maxcols 3 box\n"
                   "set xlabel 'N^{{-1/(2{{/Symbol n}})}}, {{/Symbol n}} = {:g}  (N → ∞ at "
                   "0)'\nset multiplot layout 1,{} title '{}'\n{}unset multiplot\n",
                   dat(1.1 * xmax), o.fixed_nu, std::max(panel_count, 1), title_of(study), panels);
