@@ -7,6 +7,7 @@
 #include "compare/scaling.hpp"
 #include "compare/scaling_file.hpp"
 #include "compare/scaling_report.hpp"
+#include "fire/fire_backend.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/contact_law.hpp"
@@ -54,10 +55,10 @@ std::vector<std::size_t> parse_sizes(const std::string& text) {
 std::vector<std::string> parse_protocols(const std::string& text) {
   std::vector<std::string> out;
   for (const std::string& item : split_list(text, ',')) {
-    if (item != "quench" && item != "decompress")
-      bad(fmt::format("--protocols '{}': unknown protocol '{}'; allowed are quench, decompress, "
-                      "or both as quench,decompress",
-                      text, item));
+    if (!fire_protocol_names.contains(item))
+      bad(fmt::format("--protocols '{}': unknown protocol '{}'; allowed are {}, or both, "
+                      "comma-separated",
+                      text, item, fire_protocol_names.names_text()));
     if (std::find(out.begin(), out.end(), item) != out.end())
       bad(fmt::format("--protocols '{}' names {} twice", text, item));
     out.push_back(item);

@@ -1,5 +1,7 @@
 #include "compare/rate_fit.hpp"
 
+#include "compare/straight_line.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -12,20 +14,6 @@ namespace bijam {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-// A weighted straight line y = c0 + c1 x with GSL; the covariance is that of the given
-// errors (not rescaled by chi^2), since the errors are measured ones.
-struct Line {
-  double c0 = nan, c1 = nan, cov00 = nan, cov01 = nan, cov11 = nan, chi2 = nan;
-};
-
-Line weighted_line(const std::vector<double>& x, const std::vector<double>& y,
-                   const std::vector<double>& w) {
-  Line l;
-  gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &l.c0, &l.c1, &l.cov00, &l.cov01,
-                  &l.cov11, &l.chi2);
-  return l;
-}
 
 double chi2_q(double chi2, int dof) {
   return dof > 0 ? gsl_cdf_chisq_Q(chi2, static_cast<double>(dof)) : 1.0;

@@ -77,6 +77,15 @@ std::string real(double x) {
   return s;
 }
 
+bool is_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in.gcount() == 8 && std::memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+} // namespace
+
 // The opening every script shares: where the picture goes (a variable, so bijam
 // can point it at a temporary name), and pngcairo where this gnuplot has it.
 std::string script_head(const FigureFiles& files, const std::string& what, int width, int height) {
@@ -95,15 +104,6 @@ std::string script_head(const FigureFiles& files, const std::string& what, int w
                      comment(what), base_name(files.data), base_name(files.script),
                      single_quoted(base_name(files.picture)), width, height, width, height);
 }
-
-bool is_png(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char sig[8] = {};
-  in.read(sig, 8);
-  return in.gcount() == 8 && std::memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0;
-}
-
-} // namespace
 
 FigureFiles figure_files(const std::string& picture) {
   const fs::path p(picture);

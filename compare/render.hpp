@@ -39,6 +39,11 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
 Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_all,
                         const std::string& title);
 
+// The opening every script shares: a comment saying what it draws, where the
+// picture goes (a variable, so bijam can point it at a temporary name), and
+// pngcairo where this gnuplot has it.
+std::string script_head(const FigureFiles& files, const std::string& what, int width, int height);
+
 // The gnuplot executable on PATH, or empty.
 std::string find_gnuplot();
 

@@ -1,36 +1,15 @@
 #include "compare/scaling_fit.hpp"
 
+#include "compare/straight_line.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <gsl/gsl_fit.h>
 #include <limits>
 
 namespace bijam {
 
-namespace {
-
-struct Line {
-  double c0 = 0.0, c1 = 0.0, cov00 = 0.0, cov01 = 0.0, cov11 = 0.0, chi2 = 0.0;
-};
-
-Line weighted_line(const std::vector<double>& x, const std::vector<double>& y,
-                   const std::vector<double>& w) {
-  Line l;
-  gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &l.c0, &l.c1, &l.cov00, &l.cov01,
-                  &l.cov11, &l.chi2);
-  return l;
-}
-
-// Unweighted; the covariance is scaled by the residual variance (GSL's convention).
-Line plain_line(const std::vector<double>& x, const std::vector<double>& y) {
-  Line l;
-  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &l.c0, &l.c1, &l.cov00, &l.cov01, &l.cov11,
-                 &l.chi2);
-  return l;
-}
-
-} // namespace
+namespace {} // namespace
 
 double FiniteSizeFit::curve(double n) const {
   return phi_inf - amplitude * std::pow(n, -1.0 / (2.0 * nu));

@@ -1,5 +1,6 @@
 #include "compare/scaling_report.hpp"
 
+#include "compare/dat_file.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "packing/version.hpp"
@@ -14,10 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string dat(double x) {
-  return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
-}
-
 std::string pm(double x, double e, int digits) {
   if (!std::isfinite(x))
     return "–";
@@ -28,21 +25,9 @@ std::string pm(double x, double e, int digits) {
 const char* colours[] = {"#1f5fbf", "#d0452f", "#2f9f4f", "#8f4fbf"};
 
 std::string preamble(const FigureFiles& files, const std::string& what, int w, int h) {
-  return fmt::format("# {}; written by bijam scaling.\n"
-                     "# Restyle freely, then redraw with\n#   gnuplot {}\n# run in this folder.\n"
-                     "if (!exists(\"outfile\")) outfile = '{}'\n"
-                     "set encoding utf8\n"
-                     "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
-                     "  set terminal pngcairo size {},{} enhanced font \"sans,12\"\n"
-                     "}} else {{\n"
-                     "  set terminal png size {},{}\n"
-                     "}}\n"
-                     "set output outfile\n"
-                     "set datafile missing 'NaN'\n"
-                     "set grid front lc rgb '#c8c8c8'\n"
-                     "set key top left box font ',10'\n",
-                     what, fs::path(files.script).filename().string(),
-                     fs::path(files.picture).filename().string(), w, h, w, h);
+  return script_head(files, what, w, h) + "set datafile missing 'NaN'\n"
+                                          "set grid front lc rgb '#c8c8c8'\n"
+                                          "set key top left box font ',10'\n";
 }
 
 std::vector<const TransitionScaling*> lines_of(const ScalingAnalysis& a, int k) {
