@@ -11,13 +11,37 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt never sees a negative argument here; without errno it inlines to one instruction.
 add_compile_options(-fno-math-errno)
-# The pair loop gains about 15 % from the build machine's instruction set (one
-# rounding instruction for the minimum image, fused multiply-adds). Set
-# -DBIJAM_ARCH= (empty) for a binary that must run on other, older CPUs, e.g. one
-# built on a cluster's login node for compute nodes of another generation.
-set(BIJAM_ARCH "native" CACHE STRING "value of -march= (empty: the compiler's default)")
+# The default build is portable and bit-reproducible: the compiler's default
+# instruction set (x86-64) and no fused multiply-adds, so the same seed gives the
+# same numbers on any x86-64 machine. -DBIJAM_ARCH=native uses this machine's
+# instruction set (SIMD gathers, FMA) and lets the compiler contract a * b + c:
+# faster (see README), but the last bits of a result then depend on the CPU.
+set(BIJAM_ARCH "" CACHE STRING "value of -march= (empty: the compiler's default; native: this machine's)")
+if(BIJAM_ARCH STREQUAL "native")
+  set(bijam_contract_default ON)
+else()
+  set(bijam_contract_default OFF)
+endif()
+option(BIJAM_FP_CONTRACT "let the compiler fuse multiply-adds (results depend on the CPU)"
+       ${bijam_contract_default})
+set(bijam_arch_flags "")
 if(BIJAM_ARCH)
-  add_compile_options(-march=${BIJAM_ARCH})
+  list(APPEND bijam_arch_flags -march=${BIJAM_ARCH})
+endif()
+# GCC contracts by default in C++ (-ffp-contract=fast); only "off" needs a flag.
+if(NOT BIJAM_FP_CONTRACT)
+  list(APPEND bijam_arch_flags -ffp-contract=off)
+endif()
+add_compile_options(${bijam_arch_flags})
+# What every output file records of how this binary was built.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" bijam_build_type)
+list(JOIN bijam_arch_flags " " bijam_arch_flags_text)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bijam_build_type}} -Wall -Wextra -Wpedantic -fno-math-errno ${bijam_arch_flags_text}" BIJAM_BUILD_FLAGS)
+set(BIJAM_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+if(BIJAM_ARCH)
+  set(BIJAM_ARCH_TEXT "${BIJAM_ARCH}")
+else()
+  set(BIJAM_ARCH_TEXT "compiler default")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,7 +52,10 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Catch2 2 REQUIRED)
+option(BIJAM_BUILD_TESTS "build the test suite (needs Catch2)" ON)
+if(BIJAM_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+endif()
 
 # One library per folder; each folder's sources are globbed so that adding a
 # file (a contact law, a minimiser) touches nothing else.
@@ -36,13 +63,17 @@ function(bijam_library name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(sources)
     add_library(bijam_${name} STATIC ${sources})
-    target_include_directories(bijam_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(bijam_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
     target_link_libraries(bijam_${name} PUBLIC ${ARGN})
+    target_compile_features(bijam_${name} PUBLIC cxx_std_20)
   else()
     add_library(bijam_${name} INTERFACE)
-    target_include_directories(bijam_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(bijam_${name} INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
     target_link_libraries(bijam_${name} INTERFACE ${ARGN})
+    target_compile_features(bijam_${name} INTERFACE cxx_std_20)
   endif()
+  # cmake/install.cmake installs every library named here, with its headers.
+  set_property(GLOBAL APPEND PROPERTY BIJAM_LIBRARIES bijam_${name})
 endfunction()
 
 configure_file(packing/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/packing/version.hpp)
@@ -51,7 +82,7 @@ configure_file(packing/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pack
 # #include against them): a folder includes only what it links, directly or
 # through the folders it links.
 bijam_library(packing Eigen3::Eigen fmt::fmt)
-target_include_directories(bijam_packing PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(bijam_packing PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 bijam_library(backbone bijam_packing)
 bijam_library(io bijam_backbone)
 # hdf5.h is included by io's own sources only (hdf5_file.hpp keeps it out).
@@ -67,6 +98,10 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(bijam ${app_sources})
 target_link_libraries(bijam PRIVATE bijam_sweeps bijam_compare CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-enable_testing()
-add_subdirectory(tests)
+include(cmake/install.cmake)
+
+if(BIJAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 add_subdirectory(bench)

@@ -132,6 +132,10 @@ int CompareCommand::execute() const {
   const CrosscheckSide a = read_side(a_);
   const CrosscheckSide b = read_side(b_);
   const Crosscheck c = crosscheck(a, b);
+  if (c.compared_j1 == 0)
+    throw InputError(fmt::format("nothing to compare: {} and {} share {} grid point(s), but at "
+                                 "none did both find phi_J1 (failed or never-jammed packings)",
+                                 a_, b_, c.points.size()));
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); the report's figure needs "
                      "it (Debian: apt-get install gnuplot-nox)");

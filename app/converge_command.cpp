@@ -1,7 +1,10 @@
 #include "app/converge_command.hpp"
 
+#include "app/output_rule.hpp"
+#include "app/plain_numbers.hpp"
 #include "app/run_command.hpp"
 #include "app/study_arguments.hpp"
+#include "app/unknown_option.hpp"
 #include "compare/convergence.hpp"
 #include "compare/convergence_file.hpp"
 #include "compare/convergence_report.hpp"
@@ -12,6 +15,7 @@
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/batch_runner.hpp"
+#include "sweeps/output_lock.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -80,10 +84,16 @@ struct PassThrough {
 PassThrough split_run_options(const std::vector<std::string>& extras) {
   CLI::App probe("bijam run options", "bijam converge");
   RunOptions options(probe);
+  require_plain_numbers(probe);
   std::vector<std::string> reversed(extras.rbegin(), extras.rend());
   try {
     probe.parse(reversed);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      const std::string m = unknown_option_message(probe, extras, "bijam converge");
+      if (!m.empty())
+        bad(m + " and 'bijam run --help'");
+    }
     bad(fmt::format("{}; converge takes its own options (bijam converge --help) and any 'bijam "
                     "run' option (bijam run --help)",
                     e.what()));
@@ -192,7 +202,9 @@ ConvergeCommand::ConvergeCommand(CLI::App& parent) {
   command_->add_option("--report", report_,
                        "the report folder (default: OUTPUT without its extension, e.g. conv/ "
                        "for conv.h5)");
-  command_->add_option("--jobs", jobs_, "runs at a time (default: the number of cores)");
+  command_->add_option("--jobs", jobs_, "runs at a time, 1 to 1024 (default: the cores)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  add_force_flag(*command_, force_);
   command_->add_flag("--resume", resume_,
                      "reuse the finished runs in OUTPUT.parts/ (and replace OUTPUT): "
                      "run only what is missing");
@@ -258,12 +270,13 @@ int ConvergeCommand::execute() const {
         add({s, "dem", d, r.value}, r.text);
 
   const std::string parts = output_ + ".parts";
-  check_output_writable(output_);
+  std::vector<std::string> inputs;
+  for (std::size_t k = 0; k + 1 < pass.common.size(); ++k)
+    if (pass.common[k] == "--init")
+      inputs.push_back(pass.common[k + 1]);
+  check_output(output_, OutputKind::Convergence, inputs, force_);
   std::error_code ec;
   if (fs::exists(output_, ec)) {
-    if (!is_convergence_file(output_))
-      bad(fmt::format("{} exists and is not a bijam convergence file; choose another output",
-                      output_));
     if (!resume_)
       bad(fmt::format("{} already exists: pass --resume to reuse its finished runs (in {}) and "
                       "replace it, or choose another output",
@@ -285,6 +298,9 @@ int ConvergeCommand::execute() const {
     bad("gnuplot is not installed (not found on PATH); the report's figure needs it (Debian: "
         "apt-get install gnuplot-nox)");
 
+  // Held to the end: a second converge (or --resume) of this output is refused.
+  const OutputLock claim(output_);
+  remove_stale_temporaries(output_);
   BatchOptions batch;
   batch.parts = parts;
   batch.jobs = jobs_ > 0 ? jobs_ : std::max(1u, std::thread::hardware_concurrency());

@@ -26,7 +26,7 @@ private:
   std::string output_, report_;
   std::size_t jobs_ = 0;
   double tolerance_ = 1e-3;
-  bool resume_ = false, json_ = false, quiet_ = false;
+  bool resume_ = false, json_ = false, quiet_ = false, force_ = false;
 };
 
 } // namespace bijam::app

@@ -1,9 +1,11 @@
 #include "app/export_command.hpp"
 
+#include "app/output_rule.hpp"
 #include "io/atomic_file.hpp"
 #include "io/configuration_io.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
+#include "sweeps/sweep_file.hpp"
 
 #include <fmt/format.h>
 #include <iostream>
@@ -32,17 +34,41 @@ const FullState& stored_state(const RunResult& run, const std::string& name,
                         held));
 }
 
+RunResult read_run_input(const std::string& path, const CLI::Option* task_opt, std::size_t task) {
+  const bool sweep = is_sweep_file(path);
+  if (task_opt->count() == 0) {
+    if (sweep)
+      throw InputError(fmt::format("{} is a sweep file: give --task K for the run of task K "
+                                   "(bijam table {} lists the tasks)",
+                                   path, path));
+    return read_run_file(path);
+  }
+  if (!sweep)
+    throw InputError(fmt::format("--task applies to a sweep file; {} is not one", path));
+  return read_sweep_run(path, task);
+}
+
+CLI::Option* add_task_option(CLI::App& command, std::size_t& task) {
+  return command.add_option("--task", task,
+                            "the run of task K inside a sweep file (bijam sweep / merge, stored "
+                            "unless --no-traces; bijam table lists the tasks)");
+}
+
 ExportCommand::ExportCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
       "export", "Write a stored state of a run (J1 or J2) as a LAMMPS dump, a LAMMPS data file "
                 "or extended XYZ, with radius, Z and class columns (OVITO reads them all).");
-  command_->add_option("run", input_, "the run's HDF5 file (bijam run -o)")->required();
+  command_
+      ->add_option("run", input_, "the run's HDF5 file (bijam run -o), or a sweep file with --task")
+      ->required();
+  task_opt_ = add_task_option(*command_, task_);
   command_->add_option("--state", state_, "the state: J1 or J2")->capture_default_str();
   command_->add_option("--format", format_,
                        configuration_format_names.names_text() +
                            " (default: from the extension of -o: .dump .lammpstrj, .data .lmp, "
                            ".xyz .extxyz)");
   command_->add_option("-o,--output", output_, "the configuration file to write")->required();
+  add_force_flag(*command_, force_);
   command_->footer("Exit status: 0 written; 2 bad input (one line on stderr, nothing written).");
 }
 
@@ -54,9 +80,9 @@ int ExportCommand::execute() const {
     throw InputError(fmt::format("no --format given and the extension of '{}' names none: give "
                                  "--format lammps-dump, lammps-data or xyz",
                                  output_));
-  const RunResult run = read_run_file(input_);
+  check_output(output_, OutputKind::Configuration, {input_}, force_);
+  const RunResult run = read_run_input(input_, task_opt_, task_);
   const FullState& s = stored_state(run, state_, input_);
-  check_output_writable(output_);
 
   DiskLabels labels;
   labels.z = s.z;

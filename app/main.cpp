@@ -2,10 +2,12 @@
 #include "app/converge_command.hpp"
 #include "app/diagram_command.hpp"
 #include "app/export_command.hpp"
+#include "app/plain_numbers.hpp"
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "app/scaling_command.hpp"
 #include "app/sweep_commands.hpp"
+#include "app/unknown_option.hpp"
 #include "dem/instability.hpp"
 #include "packing/error.hpp"
 #include "packing/version.hpp"
@@ -16,6 +18,7 @@
 #include <exception>
 #include <fmt/format.h>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
   bijam::app::ConvergeCommand converge(app);
   bijam::app::ScalingCommand scaling(app);
   bijam::app::CompareCommand compare(app);
+  bijam::app::require_plain_numbers(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';
@@ -70,7 +74,15 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0)
       return app.exit(e);
     std::string what = e.what();
-    if (app.get_subcommands().empty())
+    const std::vector<CLI::App*> parsed = app.get_subcommands();
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) && !parsed.empty()) {
+      const std::string m = bijam::app::unknown_option_message(
+          *parsed.front(), std::vector<std::string>(argv + 2, argv + argc),
+          "bijam " + parsed.front()->get_name());
+      if (!m.empty())
+        return fail(2, m);
+    }
+    if (parsed.empty())
       what += "; commands are: " + commands;
     return fail(2, what + "; see 'bijam --help' and 'bijam run --help' for what is allowed");
   }

@@ -1,6 +1,7 @@
 #include "app/render_command.hpp"
 
 #include "app/export_command.hpp"
+#include "app/output_rule.hpp"
 #include "backbone/transitions.hpp"
 #include "compare/render.hpp"
 #include "io/atomic_file.hpp"
@@ -27,7 +28,10 @@ RenderCommand::RenderCommand(CLI::App& parent) {
       "render", "Draw a stored state of a run (disks to scale, coloured by class as in the "
                 "paper's Fig. 3) or, with --fractions, its n_L and n_S against phi (Fig. S2), "
                 "with gnuplot; the data and the .gp script stay beside the picture to restyle.");
-  command_->add_option("run", input_, "the run's HDF5 file (bijam run -o)")->required();
+  command_
+      ->add_option("run", input_, "the run's HDF5 file (bijam run -o), or a sweep file with --task")
+      ->required();
+  task_opt_ = add_task_option(*command_, task_);
   state_opt_ =
       command_->add_option("--state", state_, "the state to draw: J1 or J2")->capture_default_str();
   command_->add_flag("--fractions", fractions_,
@@ -41,6 +45,7 @@ RenderCommand::RenderCommand(CLI::App& parent) {
       ->add_option("-o,--output", output_,
                    "the PNG to write; NAME.dat and NAME.gp are written beside it")
       ->required();
+  add_force_flag(*command_, force_);
   command_->footer("Exit status: 0 drawn; 2 bad input or gnuplot missing (one line on stderr, "
                    "nothing written); 1 gnuplot failed (nothing left behind).");
 }
@@ -56,9 +61,11 @@ int RenderCommand::execute() const {
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); install it (Debian: apt-get "
                      "install gnuplot-nox) to render pictures");
-  const RunResult run = read_run_file(input_);
   for (const std::string& path : {files.picture, files.data, files.script})
-    check_output_writable(path);
+    check_output(path, OutputKind::Picture, {input_}, force_);
+  const RunResult run = read_run_input(input_, task_opt_, task_);
+  const std::string label =
+      task_opt_->count() > 0 ? fmt::format("{} task {}", input_, task_) : input_;
 
   Figure figure;
   if (fractions_) {
@@ -70,8 +77,8 @@ int RenderCommand::execute() const {
       of_all = std::get<std::string>(*v) == ns_normalisation_names.name(true);
     }
     const std::string title =
-        title_.empty() ? describe(run, input_) + (of_all ? "\nbackbone fractions over N"
-                                                         : "\nbackbone fractions per species")
+        title_.empty() ? describe(run, label) + (of_all ? "\nbackbone fractions over N"
+                                                        : "\nbackbone fractions per species")
                        : title_;
     figure = fractions_figure(run, files, of_all, title);
   } else {
@@ -79,7 +86,7 @@ int RenderCommand::execute() const {
     const bool j1 = state_ == "J1" || state_ == "j1";
     const std::string title =
         title_.empty() ? fmt::format("{}\nstate {} at phi = {:.5f}, n_L = {:.3f}, n_S = {:.3f}",
-                                     describe(run, input_), j1 ? "J1" : "J2", s.observables.phi,
+                                     describe(run, label), j1 ? "J1" : "J2", s.observables.phi,
                                      s.observables.n_large, s.observables.n_small)
                        : title_;
     figure = state_figure(s, files, title);

@@ -18,7 +18,9 @@ private:
   CLI::Option* state_opt_ = nullptr;
   CLI::Option* normalisation_opt_ = nullptr;
   std::string input_, state_ = "J1", output_, normalisation_, title_;
-  bool fractions_ = false;
+  bool fractions_ = false, force_ = false;
+  std::size_t task_ = 0;
+  CLI::Option* task_opt_ = nullptr;
 };
 
 } // namespace bijam::app

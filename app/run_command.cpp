@@ -1,10 +1,14 @@
 #include "app/run_command.hpp"
 
+#include "app/output_rule.hpp"
+#include "app/plain_numbers.hpp"
 #include "app/summary.hpp"
+#include "app/unknown_option.hpp"
 #include "fire/minimiser.hpp"
 #include "io/atomic_file.hpp"
 #include "io/configuration_io.hpp"
 #include "io/run_record.hpp"
+#include "packing/coincident_disks.hpp"
 #include "packing/composition.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/error.hpp"
@@ -13,6 +17,7 @@
 #include <charconv>
 #include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <unistd.h>
@@ -20,6 +25,14 @@
 namespace bijam::app {
 
 namespace {
+
+// Bounds that keep every run finite (said in the messages).
+constexpr double min_phi_step = 1e-6;
+constexpr double min_resolution = 1e-12;
+constexpr double min_dem_rate = 1e-8;
+constexpr std::int64_t max_minimiser_iterations = 100'000'000;
+// Closer centres than this (in d_L) are one point to the force law.
+constexpr double coincidence_distance = 1e-9;
 
 [[noreturn]] void bad(const std::string& what) {
   throw InputError(what);
@@ -342,14 +355,31 @@ RunSpec RunOptions::spec() const {
   }
   if (n_ < 2)
     bad(fmt::format("N = {} is too small: N must be at least 2", n_));
+  if (n_ > static_cast<std::int64_t>(max_disks))
+    bad(fmt::format("N = {} is more disks than bijam allocates: N must be at most {}", n_,
+                    max_disks));
   const auto n = static_cast<std::size_t>(n_);
   init_note_.clear();
   if (from_file) {
+    // A device or fifo (/dev/zero) never ends; a configuration is a file.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(init_, ec))
+      bad(fmt::format("--init {}: {}", init_,
+                      std::filesystem::exists(init_, ec)
+                          ? "not a regular file; give an extended XYZ, LAMMPS data or dump file"
+                          : "no such file"));
     ReadConfiguration c = read_configuration_file(init_);
     rq.composition = composition_of(c.packing);
     if (rq.composition.total() < 2)
       bad(fmt::format("{} holds {} disk: a packing needs at least 2", init_,
                       rq.composition.total()));
+    if (rq.composition.total() > max_disks)
+      bad(fmt::format("{} holds {} disks: bijam allocates at most {}", init_,
+                      rq.composition.total(), max_disks));
+    if (const auto pair = coincident_disks(c.packing, coincidence_distance))
+      bad(fmt::format("{}: disks {} and {} sit at the same point (centres closer than {} d_L): "
+                      "the force between them has no direction; give distinct centres",
+                      init_, pair->first + 1, pair->second + 1, coincidence_distance));
     if (c.length_scale != 1.0)
       init_note_ = fmt::format("{}: large diameter {}, lengths rescaled by {} to d_L = 1", init_,
                                1.0 / c.length_scale, c.length_scale);
@@ -363,8 +393,9 @@ RunSpec RunOptions::spec() const {
     bad(fmt::format("packing fractions out of order: need 0 < --phi-init < --phi0 < --phi-max "
                     "< 1, got {}, {}, {}",
                     rq.phi_init, rq.phi0, rq.phi_max));
-  if (!(rq.skin >= 0.0))
-    bad(fmt::format("--skin = {} must be at least 0 (0 chooses it)", rq.skin));
+  // The Verlet skin is a fraction of a diameter; beyond one the list holds the box.
+  if (!(rq.skin >= 0.0 && rq.skin <= 1.0))
+    bad(fmt::format("--skin = {} must lie in [0, 1] d_L (0 chooses it)", rq.skin));
   if (!(rq.locator.ns_threshold > 0.0 && rq.locator.ns_threshold <= 1.0))
     bad(fmt::format("--ns-threshold = {} is outside (0, 1]", rq.locator.ns_threshold));
   if (!(rq.network.contact_energy_floor >= 0.0))
@@ -375,8 +406,8 @@ RunSpec RunOptions::spec() const {
     bad(fmt::format("--min-gap = {} must be at least 0", rq.locator.min_gap));
   if (!(rq.locator.min_rise >= 0.0 && rq.locator.min_rise <= 1.0))
     bad(fmt::format("--min-rise = {} must lie in [0, 1]", rq.locator.min_rise));
-  if (persistence_opt_->count() > 0 && persistence_ < 1)
-    bad(fmt::format("--persistence = {} must be at least 1", persistence_));
+  if (persistence_opt_->count() > 0 && (persistence_ < 1 || persistence_ > 1'000'000))
+    bad(fmt::format("--persistence = {} must lie in [1, 1000000]", persistence_));
 
   if (fire) {
     rq.locator.criterion = RigidityCriterion::Energy;
@@ -389,25 +420,39 @@ RunSpec RunOptions::spec() const {
     f.above_points = static_cast<std::size_t>(above_points_);
     if (!(f.minimisation.force_tolerance > 0.0))
       bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
-    if (max_iterations_ < 1)
-      bad(fmt::format("--max-iterations = {} must be at least 1", max_iterations_));
+    if (max_iterations_ < 1 || max_iterations_ > max_minimiser_iterations)
+      bad(fmt::format("--max-iterations = {} must lie in [1, {}]", max_iterations_,
+                      max_minimiser_iterations));
     f.minimisation.max_iterations = static_cast<std::size_t>(max_iterations_);
-    if (!(f.phi_step > 0.0 && f.phi_step <= rq.phi_max - rq.phi0))
-      bad(fmt::format("--phi-step = {} must be positive and at most --phi-max - --phi0 = {}",
-                      f.phi_step, rq.phi_max - rq.phi0));
-    if (!(f.j1_resolution > 0.0))
-      bad(fmt::format("--j1-resolution = {} must be positive", f.j1_resolution));
-    if (!(f.j2_resolution > 0.0))
-      bad(fmt::format("--j2-resolution = {} must be positive", f.j2_resolution));
+    if (!(f.phi_step >= min_phi_step && f.phi_step <= rq.phi_max - rq.phi0))
+      bad(fmt::format("--phi-step = {} must lie in [{:g}, --phi-max - --phi0 = {}]", f.phi_step,
+                      min_phi_step, rq.phi_max - rq.phi0));
+    // A bisection cannot narrow below the spacing of doubles near phi (~1e-16);
+    // the bound keeps every bisection to a few dozen minimisations.
+    if (!(f.j1_resolution >= min_resolution && f.j1_resolution <= 0.1))
+      bad(fmt::format("--j1-resolution = {} must lie in [{:g}, 0.1]", f.j1_resolution,
+                      min_resolution));
+    if (!(f.j2_resolution >= min_resolution && f.j2_resolution <= 0.1))
+      bad(fmt::format("--j2-resolution = {} must lie in [{:g}, 0.1]", f.j2_resolution,
+                      min_resolution));
   } else {
     rq.locator.criterion = RigidityCriterion::Pressure;
     DemSettings& d = s.dem;
     if (persistence_opt_->count() > 0)
-      d.persistence = static_cast<int>(std::min<std::int64_t>(persistence_, 1'000'000));
+      d.persistence = static_cast<int>(persistence_);
     if (steps_per_collision_ < 10 || steps_per_collision_ > 100'000)
       bad(fmt::format("--dt-factor = {} must lie in [10, 100000] (dt = t_c / n)",
                       steps_per_collision_));
     d.steps_per_collision = static_cast<int>(steps_per_collision_);
+    // Each sample is at least one time step, so a finer spacing only repeats
+    // states; slower rates than the bound take more than ~1e9 steps.
+    if (!(d.sample_dphi >= min_phi_step))
+      bad(fmt::format("--sample-dphi = {} must be at least {:g}", d.sample_dphi, min_phi_step));
+    for (const auto& [name, rate] :
+         {std::pair{"--rate", d.rate}, {"--compaction-rate", d.compaction_rate}})
+      if (rate > 0.0 && rate < min_dem_rate)
+        bad(fmt::format("{} = {} is slower than bijam runs: it must lie in [{:g}, 0.1]", name, rate,
+                        min_dem_rate));
     // The ranges live with the backend, so the command line cannot drift from them.
     check_dem_settings(rq, d);
   }
@@ -417,11 +462,17 @@ RunSpec RunOptions::spec() const {
 RunSpec run_spec_from_arguments(const std::vector<std::string>& arguments) {
   CLI::App parser("bijam run options", "bijam run");
   RunOptions options(parser);
+  require_plain_numbers(parser);
   // CLI11 consumes a vector from the back.
   std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
   try {
     parser.parse(reversed);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      const std::string m = unknown_option_message(parser, arguments, "bijam run");
+      if (!m.empty())
+        throw InputError(m);
+    }
     throw InputError(fmt::format("{}; see 'bijam run --help' for the options", e.what()));
   }
   return options.spec();
@@ -443,6 +494,7 @@ RunCommand::RunCommand(CLI::App& parent) {
   command_->add_flag("--json", json_, "print one JSON object on stdout instead of the summary")
       ->group(output_group);
   command_->add_flag("--quiet", quiet_, "no progress lines on stderr")->group(output_group);
+  add_force_flag(*command_, force_);
   command_->footer(
       "Exit status: 0 done; 2 bad input (one line on stderr, nothing written); 3 done, but some "
       "minimisation or stage did not converge (said so in the summary, JSON and file); 1 any "
@@ -454,7 +506,7 @@ int RunCommand::execute() const {
   if (!quiet_ && !options_->init_note().empty())
     std::cerr << options_->init_note() << std::endl;
   if (output_opt_->count() > 0)
-    check_output_writable(output_);
+    check_output(output_, OutputKind::Run, {options_->init_path()}, force_);
   if (!quiet_)
     spec.request.progress = [](const std::string& line) { std::cerr << line << std::endl; };
   guard_output(output_);

@@ -25,6 +25,8 @@ public:
   RunSpec spec() const;
   // After spec(): a line for the user when the --init file's lengths were rescaled, else empty.
   const std::string& init_note() const { return init_note_; }
+  // The --init file, empty if none: an input no output may replace.
+  const std::string& init_path() const { return init_; }
 
 private:
   RunSpec defaults_; // bound to the options: holds the parsed values afterwards
@@ -70,6 +72,7 @@ private:
   std::string output_;
   bool json_ = false;
   bool quiet_ = false;
+  bool force_ = false;
 };
 
 } // namespace bijam::app

@@ -1,18 +1,24 @@
 #include "app/sweep_commands.hpp"
 
+#include "app/output_rule.hpp"
 #include "app/run_command.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
 #include "sweeps/merge.hpp"
+#include "sweeps/shard.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/sweep_runner.hpp"
 #include "sweeps/table_average.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <unistd.h>
 
 namespace bijam::app {
 
@@ -68,6 +74,54 @@ void print_csv(const std::vector<std::string>& header,
     line(r);
 }
 
+// ---- interruption -------------------------------------------------------------
+
+// Counts an interrupted sweep reports; plain atomics because a signal handler may
+// touch nothing else.
+std::atomic<std::size_t> tasks_done{0}, tasks_total{0};
+
+// Decimal digits of n into buf (no allocation, async-signal-safe); returns the length.
+std::size_t digits(std::size_t n, char* buf) {
+  char tmp[24];
+  std::size_t k = 0;
+  do {
+    tmp[k++] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n > 0);
+  for (std::size_t i = 0; i < k; ++i)
+    buf[i] = tmp[k - 1 - i];
+  return k;
+}
+
+extern "C" void on_sweep_signal(int sig) {
+  char msg[200];
+  std::size_t len = 0;
+  auto put = [&](const char* s) {
+    while (*s && len < sizeof msg - 1)
+      msg[len++] = *s++;
+  };
+  put(sig == SIGINT ? "bijam: interrupted (SIGINT): " : "bijam: terminated (SIGTERM): ");
+  len += digits(tasks_done.load(), msg + len);
+  put(" of ");
+  len += digits(tasks_total.load(), msg + len);
+  put(" packings done; rerun with --resume to run the rest\n");
+  const ssize_t ignored = ::write(STDERR_FILENO, msg, len);
+  (void)ignored;
+  ::_exit(128 + sig);
+}
+
+void report_interruptions() {
+  struct sigaction sa {};
+  sa.sa_handler = on_sweep_signal;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    sigaction(sig, nullptr, &old);
+    if (old.sa_handler != SIG_IGN)
+      sigaction(sig, &sa, nullptr);
+  }
+}
+
 } // namespace
 
 SweepCommand::SweepCommand(CLI::App& parent) {
@@ -76,12 +130,14 @@ SweepCommand::SweepCommand(CLI::App& parent) {
                "resumable, and shardable for a job array.");
   command_->add_option("grid", grid_, "the grid file")->required();
   command_->add_option("-o,--output", output_, "the sweep's HDF5 file")->required();
-  command_->add_option("--jobs", jobs_, "packings run at a time (default: the number of cores)");
+  command_->add_option("--jobs", jobs_, "packings run at a time, 1 to 1024 (default: the cores)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
   command_->add_flag("--resume", resume_,
                      "continue the sweep already in OUTPUT: run exactly the packings it lacks");
-  command_->add_option("--shard", shard_,
-                       "run only part K of N (K/N, 1 <= K <= N): task i belongs to part "
-                       "(i mod N) + 1, tasks numbered delta-major, then composition, then seed");
+  shard_opt_ = command_->add_option(
+      "--shard", shard_,
+      "run only part K of N (K/N, 1 <= K <= N): task i belongs to part "
+      "(i mod N) + 1, tasks numbered delta-major, then composition, then seed");
   command_->add_flag("--no-traces", no_traces_,
                      "store only the table, not each run's traces and transition states");
   command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
@@ -95,11 +151,20 @@ int SweepCommand::execute() const {
   opt.output = output_;
   opt.jobs = jobs_ > 0 ? jobs_ : std::max(1u, std::thread::hardware_concurrency());
   opt.resume = resume_;
-  if (!shard_.empty())
+  if (shard_opt_->count() > 0)
     opt.shard = parse_shard(shard_);
   opt.traces = !no_traces_;
+  if (std::filesystem::is_regular_file(output_) && !is_sweep_file(output_))
+    throw InputError(
+        fmt::format("{} exists and is not a bijam sweep file; choose another output", output_));
+  check_output(output_, OutputKind::Sweep, {grid_}, false);
   if (!quiet_)
     opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  opt.on_count = [](std::size_t done, std::size_t total) {
+    tasks_done = done;
+    tasks_total = total;
+  };
+  report_interruptions();
   const SweepReport r = run_sweep(grid, opt, run_spec_from_arguments);
   std::cout << fmt::format("{}: {} packings ({} already done, {} run now, {} failed) in {:.1f} s\n",
                            output_, r.tasks, r.already_done, r.ran, r.failed, r.wall_seconds);
@@ -111,9 +176,18 @@ MergeCommand::MergeCommand(CLI::App& parent) {
       "merge", "Merge sweep files of one grid (the shards of a job array) into one file.");
   command_->add_option("output", output_, "the merged file")->required();
   command_->add_option("inputs", inputs_, "sweep files of the same grid")->required();
+  add_force_flag(*command_, force_);
 }
 
 int MergeCommand::execute() const {
+  for (const std::string& in : inputs_) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(in, ec))
+      throw InputError(fmt::format("merge input '{}' is a folder; give sweep files", in));
+    if (in.empty() || !std::filesystem::exists(in, ec))
+      throw InputError(fmt::format("merge input '{}': no such file", in));
+  }
+  check_output(output_, OutputKind::Sweep, inputs_, force_);
   const MergeReport r = merge_sweeps(output_, inputs_);
   std::cout << fmt::format("{}: {} packings from {} file(s)", output_, r.rows, inputs_.size());
   if (!r.missing.empty()) {
@@ -138,6 +212,24 @@ TableCommand::TableCommand(CLI::App& parent) {
 
 int TableCommand::execute() const {
   const SweepContents c = read_sweep_file(input_);
+  {
+    // On stderr, so the table itself stays what scripts parse.
+    std::size_t expected = c.header.grid_tasks;
+    if (c.header.shard.find('/') != std::string::npos) {
+      const Shard shard = parse_shard(c.header.shard);
+      expected = 0;
+      for (std::size_t t = 0; t < c.header.grid_tasks; ++t)
+        expected += shard.holds(t);
+    }
+    if (c.rows.size() < expected)
+      std::cerr << fmt::format(
+          "note: {} is incomplete: {} of its {} tasks{} missing; finish it "
+          "with 'bijam sweep GRID -o {} --resume'{}\n",
+          input_, expected - c.rows.size(), expected,
+          c.header.shard == "all" || c.header.shard == "merged" ? std::string()
+                                                                : " (shard " + c.header.shard + ")",
+          input_, c.header.shard == "merged" ? " on each shard, then merge" : "");
+  }
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
   nlohmann::json array = nlohmann::json::array();

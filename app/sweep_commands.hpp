@@ -18,6 +18,7 @@ public:
 private:
   CLI::App* command_;
   std::string grid_, output_, shard_;
+  CLI::Option* shard_opt_ = nullptr;
   std::size_t jobs_ = 0;
   bool resume_ = false, no_traces_ = false, quiet_ = false;
 };
@@ -33,6 +34,7 @@ private:
   CLI::App* command_;
   std::string output_;
   std::vector<std::string> inputs_;
+  bool force_ = false;
 };
 
 // `bijam table FILE [--csv | --json] [--average]`

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -42,10 +43,14 @@ fs::path check_report_folder(const std::string& output, const std::string& marke
   fs::path parent = target.parent_path();
   while (!parent.empty() && !fs::exists(parent, ec))
     parent = parent.parent_path();
-  if (parent.empty() || !fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0)
+  // access(W_OK) says yes to root for /proc, where nothing can be made: probe by
+  // making (and removing) a hidden folder, as publishing will.
+  const fs::path probe = parent / fmt::format(".bijam-probe-{}", ::getpid());
+  if (parent.empty() || !fs::is_directory(parent, ec) || ::mkdir(probe.c_str(), 0700) != 0)
     throw InputError(fmt::format("cannot write the report folder {}: {} is not a writable folder",
                                  output,
                                  parent.empty() ? std::string("its parent") : parent.string()));
+  ::rmdir(probe.c_str());
   return target;
 }
 

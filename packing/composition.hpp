@@ -6,6 +6,11 @@ namespace bijam {
 
 struct Packing;
 
+// The most disks bijam allocates for one packing: beyond it the states, traces
+// and neighbour lists no longer fit a workstation's memory, and a request is
+// refused up front rather than failing late in an allocation.
+inline constexpr std::size_t max_disks = 10'000'000;
+
 // Species counts and radii of a bidisperse packing. Lengths are in units of the
 // large-disk diameter, so r_L = 1/2 and r_S = delta/2.
 struct Composition {

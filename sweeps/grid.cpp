@@ -1,7 +1,10 @@
 #include "sweeps/grid.hpp"
 
+#include "packing/composition.hpp"
 #include "packing/error.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -69,6 +72,87 @@ std::vector<double> number_list(const toml::node& n, const std::string& key) {
   return out;
 }
 
+// A seed exactly as written: a TOML integer, or a quoted decimal string for one
+// beyond 2^63 - 1 (TOML integers are signed 64-bit); never a float, which would
+// round (1e30, inf) to some other seed.
+std::uint64_t seed_value(const toml::node& n) {
+  if (auto i = n.value_exact<std::int64_t>()) {
+    if (*i < 0)
+      throw InputError(fmt::format("grid: seed {} is negative: seeds are whole numbers from 0 to "
+                                   "2^64 - 1",
+                                   *i));
+    return static_cast<std::uint64_t>(*i);
+  }
+  if (auto t = n.value_exact<std::string>()) {
+    std::uint64_t v = 0;
+    const char* end = t->data() + t->size();
+    const auto [ptr, ec] = std::from_chars(t->data(), end, v);
+    if (!t->empty() && ec == std::errc() && ptr == end)
+      return v;
+  }
+  throw InputError("grid: seeds must be whole numbers from 0 to 2^64 - 1, written as integers "
+                   "(or as quoted decimal strings beyond 2^63 - 1), not floats");
+}
+
+std::vector<std::uint64_t> seed_list(const toml::node& n) {
+  std::vector<std::uint64_t> out;
+  if (const auto* arr = n.as_array()) {
+    for (const auto& e : *arr)
+      out.push_back(seed_value(e));
+  } else if (const auto* tab = n.as_table()) {
+    for (const auto& [k, _] : *tab)
+      if (k.str() != "from" && k.str() != "to" && k.str() != "step")
+        throw InputError(fmt::format(
+            "grid: unknown key '{}' in range seeds: allowed are from, to, step", k.str()));
+    const auto *from = tab->get("from"), *to = tab->get("to"), *step = tab->get("step");
+    if (!from || !to)
+      throw InputError("grid: range seeds needs from and to (and optionally step)");
+    const std::uint64_t a = seed_value(*from), b = seed_value(*to);
+    const std::uint64_t s = step ? seed_value(*step) : 1;
+    if (s == 0 || b < a)
+      throw InputError("grid: range seeds needs step >= 1 and to >= from");
+    if ((b - a) / s >= max_grid_tasks)
+      throw InputError(fmt::format("grid: range seeds has more than {} values", max_grid_tasks));
+    for (std::uint64_t v = a;; v += s) {
+      out.push_back(v);
+      if (b - v < s)
+        break;
+    }
+  } else {
+    out.push_back(seed_value(n));
+  }
+  if (out.empty())
+    throw InputError("grid: seeds is empty");
+  return out;
+}
+
+// Two equal entries would run one packing twice and count it twice in --average.
+template <class T> void refuse_repeats(const std::vector<T>& values, const std::string& key) {
+  std::vector<T> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice != sorted.end())
+    throw InputError(fmt::format("grid: {} names {} twice: give every value once", key, *twice));
+}
+
+// What the grid asks for, whatever its comments, spacing or key order: two files
+// that run the same packings hash the same, so their shards merge.
+std::string canonical_grid(const Grid& g) {
+  std::string s = fmt::format("backend={};N={};delta=", g.backend, g.n);
+  for (double d : g.deltas)
+    s += fmt::format("{},", d);
+  s += fmt::format(";{}=", g.composition_key);
+  for (double c : g.compositions)
+    s += fmt::format("{},", c);
+  s += ";seeds=";
+  for (std::uint64_t v : g.seeds)
+    s += fmt::format("{},", v);
+  s += ";options=";
+  for (const auto& [k, v] : g.options)
+    s += fmt::format("{}={};", k, v);
+  return s;
+}
+
 std::string option_value(const toml::node& n, const std::string& key) {
   if (auto s = n.value_exact<std::string>())
     return *s;
@@ -76,8 +160,11 @@ std::string option_value(const toml::node& n, const std::string& key) {
     return *b ? "true" : "false";
   if (auto i = n.value_exact<std::int64_t>())
     return std::to_string(*i);
-  if (auto d = n.value_exact<double>())
-    return fmt::format("{:.17g}", *d);
+  if (auto d = n.value_exact<double>()) {
+    if (!std::isfinite(*d))
+      throw InputError(fmt::format("grid: option '{}' = {} is not a finite number", key, *d));
+    return fmt::format("{}", *d); // the shortest text that reads back as the same double
+  }
   throw InputError(fmt::format("grid: option '{}' must be a string, number or boolean", key));
 }
 
@@ -95,7 +182,6 @@ Grid parse_grid(const std::string& text, const std::string& path) {
   Grid g;
   g.path = path;
   g.text = text;
-  g.hash = fnv1a_hex(text);
   bool have_delta = false;
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
@@ -106,8 +192,8 @@ Grid parse_grid(const std::string& text, const std::string& path) {
       g.backend = *v;
     } else if (k == "N") {
       auto v = node.value_exact<std::int64_t>();
-      if (!v || *v < 2)
-        throw InputError("grid: N must be an integer of at least 2");
+      if (!v || *v < 2 || *v > static_cast<std::int64_t>(max_disks))
+        throw InputError(fmt::format("grid: N must be an integer from 2 to {}", max_disks));
       g.n = static_cast<std::size_t>(*v);
     } else if (k == "delta") {
       g.deltas = number_list(node, "delta");
@@ -119,8 +205,9 @@ Grid parse_grid(const std::string& text, const std::string& path) {
       g.compositions = number_list(node, k);
     } else if (k == "realisations" || k == "realizations") {
       auto v = node.value_exact<std::int64_t>();
-      if (!v || *v < 1)
-        throw InputError("grid: realisations must be a positive integer");
+      if (!v || *v < 1 || *v > static_cast<std::int64_t>(max_grid_tasks))
+        throw InputError(
+            fmt::format("grid: realisations must be an integer from 1 to {}", max_grid_tasks));
       if (!g.seeds.empty())
         throw InputError("grid: give realisations or seeds, not both");
       for (std::int64_t s = 1; s <= *v; ++s)
@@ -128,11 +215,7 @@ Grid parse_grid(const std::string& text, const std::string& path) {
     } else if (k == "seeds") {
       if (!g.seeds.empty())
         throw InputError("grid: give realisations or seeds, not both");
-      for (double s : number_list(node, "seeds")) {
-        if (s < 0 || s != std::floor(s))
-          throw InputError("grid: seeds must be non-negative integers");
-        g.seeds.push_back(static_cast<std::uint64_t>(s));
-      }
+      g.seeds = seed_list(node);
     } else if (k == "options") {
       const auto* tab = node.as_table();
       if (!tab)
@@ -160,6 +243,18 @@ Grid parse_grid(const std::string& text, const std::string& path) {
   for (double c : g.compositions)
     if (!(c >= 0.0 && c <= 1.0))
       throw InputError(fmt::format("grid: {} = {} is outside [0, 1]", g.composition_key, c));
+  refuse_repeats(g.deltas, "delta");
+  refuse_repeats(g.compositions, g.composition_key);
+  refuse_repeats(g.seeds, "seeds");
+  const double tasks = static_cast<double>(g.deltas.size()) *
+                       static_cast<double>(g.compositions.size()) *
+                       static_cast<double>(g.seeds.size());
+  if (tasks > static_cast<double>(max_grid_tasks))
+    throw InputError(fmt::format("grid: {} x {} x {} = {:.0f} tasks; a grid holds at most {} "
+                                 "(split it into several grid files)",
+                                 g.deltas.size(), g.compositions.size(), g.seeds.size(), tasks,
+                                 max_grid_tasks));
+  g.hash = fnv1a_hex(canonical_grid(g));
   return g;
 }
 
@@ -185,9 +280,9 @@ std::vector<std::string> Task::run_arguments(const Grid& g) const {
   std::vector<std::string> a = {"--backend",
                                 g.backend,
                                 "--delta",
-                                fmt::format("{:.17g}", delta),
+                                fmt::format("{}", delta),
                                 "--" + g.composition_key,
-                                fmt::format("{:.17g}", composition),
+                                fmt::format("{}", composition),
                                 "-N",
                                 std::to_string(g.n),
                                 "--seed",

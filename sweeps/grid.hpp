@@ -7,12 +7,16 @@
 
 namespace bijam {
 
+// The most packings one grid file holds; a larger study is several grid files
+// (or shards), and a typo such as realisations = 10000000000 is refused up front.
+inline constexpr std::size_t max_grid_tasks = 1'000'000;
+
 // A sweep's grid file (TOML): size ratios, compositions (X_S or f_n), seeds, N,
 // the backend, and any `bijam run` option under [options].
 struct Grid {
   std::string path;
   std::string text; // the file as read, stored with every result
-  std::string hash; // FNV-1a 64 of the text, hex
+  std::string hash; // FNV-1a 64 of the parsed grid (not of its text: comments do not count), hex
   std::string backend = "fire";
   std::size_t n = 5000;
   std::vector<double> deltas;

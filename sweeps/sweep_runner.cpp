@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
+#include "sweeps/output_lock.hpp"
 #include "sweeps/results_table.hpp"
 #include "sweeps/run_parts.hpp"
 #include "sweeps/sweep_file.hpp"
@@ -70,6 +71,8 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
       all.size()};
   const std::string& output = options.output;
   const std::string parts = sweep_parts_dir(output);
+  // Held to the end: a second sweep (or --resume) of this output is refused.
+  const OutputLock claim(output);
   std::map<std::size_t, Finished> done;
   const bool parts_existed = fs::exists(parts);
   bool output_has_runs = false;
@@ -104,7 +107,8 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
   }
 
   // Parts are the record of every finished packing; leftovers of a write that a
-  // kill interrupted are removed.
+  // kill interrupted (a part's, or the output's during the final gather) are removed.
+  remove_stale_temporaries(output);
   if (parts_existed)
     for (const auto& entry : fs::directory_iterator(parts)) {
       const std::string name = entry.path().filename().string();
@@ -146,6 +150,8 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
     if (options.progress)
       options.progress(line);
   };
+  if (options.on_count)
+    options.on_count(done.size(), tasks.size());
   say(fmt::format("sweep: {} tasks{}, {} already done, {} to run on {} job(s)", tasks.size(),
                   options.shard ? " in shard " + options.shard->spec() : "", report.already_done,
                   todo.size(), options.jobs));
@@ -196,6 +202,8 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
         }
         ++report.ran;
         write_sweep_file(output, header, rows_in_order());
+        if (options.on_count)
+          options.on_count(done.size(), tasks.size());
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::size_t remaining = todo.size() - report.ran;

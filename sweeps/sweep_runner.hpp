@@ -18,6 +18,9 @@ struct SweepOptions {
   std::optional<Shard> shard;
   bool traces = true; // store each run's traces and transition states in the output
   std::function<void(const std::string&)> progress;
+  // Called (under the runner's lock) with the finished and total task counts, at
+  // the start and after every packing: what an interrupted sweep reports.
+  std::function<void(std::size_t done, std::size_t total)> on_count;
 };
 
 struct SweepReport {

@@ -25,3 +25,14 @@ foreach(src ${test_sources})
                          PROPERTIES LABELS validation)
   endif()
 endforeach()
+
+# Another project builds against the installed package (find_package(bijam)).
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
+
+# The Python reader (python/bijam), run by Debian's interpreter; exit 77 = skipped.
+add_test(NAME python_reader COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/tests/test_reader.py)
+set_tests_properties(python_reader PROPERTIES ENVIRONMENT "BIJAM_EXECUTABLE=$<TARGET_FILE:bijam>"
+                                              SKIP_RETURN_CODE 77)

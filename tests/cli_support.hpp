@@ -46,11 +46,12 @@ struct Outcome {
 
 // Runs `[env] bijam <args>` from `cwd` with stdout and stderr captured in
 // `capture` (beside, not inside, cwd). The timeout keeps a bad input that is
-// wrongly accepted from hanging the suite.
+// wrongly accepted from hanging the suite; `timeout` replaces it (e.g.
+// "timeout -s TERM 2" to interrupt a command).
 inline Outcome run_bijam(const std::string& args, const fs::path& cwd, const fs::path& capture,
-                         const std::string& env = "") {
+                         const std::string& env = "", const std::string& timeout = "timeout 120") {
   const fs::path out = capture / "stdout", err = capture / "stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 " +
+  const std::string cmd = "cd '" + cwd.string() + "' && " + timeout + " " +
                           (env.empty() ? "" : "env " + env + " ") + "'" BIJAM_EXECUTABLE "' " +
                           args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int raw = std::system(cmd.c_str());

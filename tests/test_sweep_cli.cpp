@@ -163,7 +163,7 @@ TEST_CASE("shards merge into the unsharded table, and --jobs does not change res
   CHECK_THAT(said, Catch::Contains("missing"));
   CHECK(run("merge " + (w / "dup.h5") + " " + (w / "part-1.h5") + " " + (w / "part-1.h5")) == 2);
   CHECK_FALSE(fs::exists(w / "dup.h5"));
-  write(w / "other.toml", std::string(small_grid) + "# another grid\n");
+  write(w / "other.toml", std::string(small_grid) + "phi-max = 0.94\n");
   REQUIRE(run("sweep " + (w / "other.toml") + " -o " + (w / "other.h5") + " --shard 1/3") == 0);
   CHECK(run("merge " + (w / "mix.h5") + " " + (w / "part-2.h5") + " " + (w / "other.h5")) == 2);
   CHECK_FALSE(fs::exists(w / "mix.h5"));
@@ -191,7 +191,7 @@ TEST_CASE("bad sweep input is refused and leaves the output untouched", "[sweeps
   REQUIRE(run("sweep " + (w / "g.toml") + " -o " + (w / "done.h5") + " --shard 1/6") == 0);
   const auto before = fs::last_write_time(w / "done.h5");
   const auto size = fs::file_size(w / "done.h5");
-  write(w / "other.toml", std::string(small_grid) + "# changed\n");
+  write(w / "other.toml", std::string(small_grid) + "phi-max = 0.94\n");
   CHECK(run("sweep " + (w / "other.toml") + " -o " + (w / "done.h5") + " --shard 1/6 --resume") ==
         2);
   CHECK(run("sweep " + (w / "g.toml") + " -o " + (w / "done.h5") + " --shard 1/6") == 2);

@@ -101,3 +101,27 @@ TEST_CASE("bad shard specs are refused", "[sweeps]") {
   CHECK(parse_shard("3/64").k == 3);
   CHECK(parse_shard("3/64").n == 64);
 }
+
+TEST_CASE("the grid hash is of what the grid asks for, not of its text", "[sweeps]") {
+  const std::string text = "backend = \"fire\"\nN = 64\ndelta = [0.5, 0.9]\nxs = [0.1]\n"
+                           "seeds = [1, 2]\n[options]\nphi-max = 0.95\n";
+  const Grid g = parse_grid(text, "a.toml");
+  // Comments, spacing and free text do not change which packings run.
+  CHECK(parse_grid("# my grid\n" + text + "# the end\n", "b.toml").hash == g.hash);
+  CHECK(parse_grid("name = \"x\"\n" + text, "b.toml").hash == g.hash);
+  CHECK(parse_grid("N   =   64\nbackend = \"fire\"\ndelta = [0.5, 0.9]\nxs = [0.1]\nseeds = "
+                   "[1, 2]\n[options]\nphi-max = 0.95\n",
+                   "c.toml")
+            .hash == g.hash);
+  // Anything that changes a packing does.
+  std::string other = text;
+  other.replace(other.find("0.95"), 4, "0.94");
+  CHECK(parse_grid(other, "d.toml").hash != g.hash);
+  other = text;
+  other.replace(other.find("[1, 2]"), 6, "[1, 3]");
+  CHECK(parse_grid(other, "e.toml").hash != g.hash);
+  // Values reach `bijam run` as the shortest text that reads back exactly.
+  const std::vector<std::string> args = grid_tasks(g)[2].run_arguments(g);
+  CHECK(std::find(args.begin(), args.end(), "0.9") != args.end());
+  CHECK(std::find(args.begin(), args.end(), "0.95") != args.end());
+}

@@ -1,0 +1,130 @@
+#include "app/output_rule.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/run_record.hpp"
+#include "compare/convergence_file.hpp"
+#include "packing/error.hpp"
+#include "sweeps/sweep_file.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+
+namespace bijam::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string head_of(const std::string& path, std::size_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s(bytes, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(bytes));
+  s.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return s;
+}
+
+bool is_run_file(const std::string& path) {
+  try {
+    (void)read_run_file(path);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// The first lines bijam's configuration writers produce (configuration_io.cpp).
+bool is_configuration_file(const std::string& path) {
+  const std::string head = head_of(path, 4096);
+  if (head.rfind("LAMMPS data file from bijam", 0) == 0)
+    return true;
+  if (head.rfind("ITEM: TIMESTEP\n", 0) == 0 &&
+      head.find("ITEM: ATOMS id type x y z radius") != std::string::npos)
+    return true;
+  const auto eol = head.find('\n');
+  if (eol == std::string::npos)
+    return false;
+  const std::string comment = head.substr(eol + 1, head.find('\n', eol + 1) - eol - 1);
+  return comment.find("program=bijam") != std::string::npos ||
+         comment.find("Properties=species:S:1:pos:R:3:radius:R:1") != std::string::npos;
+}
+
+bool is_bijam_script(const std::string& path) {
+  return head_of(path, 512).find("\n# Written by bijam") != std::string::npos;
+}
+
+const char* kind_name(OutputKind kind) {
+  switch (kind) {
+  case OutputKind::Run:
+    return "run file";
+  case OutputKind::Sweep:
+    return "sweep file";
+  case OutputKind::Convergence:
+    return "convergence file";
+  case OutputKind::Configuration:
+    return "configuration export";
+  case OutputKind::Picture:
+    return "picture";
+  }
+  return "file";
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec))
+    return fs::equivalent(a, b, ec);
+  return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
+}
+
+} // namespace
+
+bool is_bijam_output(const std::string& path, OutputKind kind) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    return false;
+  switch (kind) {
+  case OutputKind::Run:
+    return is_run_file(path);
+  case OutputKind::Sweep:
+    return is_sweep_file(path);
+  case OutputKind::Convergence:
+    return is_convergence_file(path);
+  case OutputKind::Configuration:
+    return is_configuration_file(path);
+  case OutputKind::Picture: {
+    const std::string script = fs::path(path).replace_extension(".gp").string();
+    if (path == script)
+      return is_bijam_script(path);
+    const std::string sig = head_of(path, 8);
+    const bool png = sig.size() == 8 && std::memcmp(sig.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
+    const bool dat = fs::path(path).extension() == ".dat";
+    return (png || dat) && is_bijam_script(script);
+  }
+  }
+  return false;
+}
+
+void check_output(const std::string& output, OutputKind kind,
+                  const std::vector<std::string>& inputs, bool force) {
+  for (const std::string& in : inputs)
+    if (!in.empty() && same_file(output, in))
+      throw InputError(fmt::format("the output {} is also an input: a command never replaces "
+                                   "what it reads; choose another output",
+                                   output));
+  std::error_code ec;
+  if (fs::exists(output, ec) && fs::is_regular_file(output, ec) && !force &&
+      !is_bijam_output(output, kind))
+    throw InputError(fmt::format("{} exists and is not a bijam {}: it is replaced only with "
+                                 "--force; choose another output",
+                                 output, kind_name(kind)));
+  check_output_writable(output);
+}
+
+void add_force_flag(CLI::App& command, bool& force) {
+  command.add_flag("--force", force,
+                   "replace an existing output even if it is not a bijam file of the same kind "
+                   "(never an input)");
+}
+
+} // namespace bijam::app

@@ -1,0 +1,102 @@
+"""ctest: the Python reader against files the built bijam writes, checked
+against what bijam itself prints (run --json, table --csv)."""
+
+import csv
+import io
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+try:
+    import bijam
+except ImportError as e:  # h5py, numpy or pandas missing
+    print(f"SKIPPED: the reader needs python3-h5py, python3-numpy, python3-pandas: {e}")
+    sys.exit(77)
+
+BIJAM = os.environ["BIJAM_EXECUTABLE"]
+QUICK = ["--delta", "0.714285714", "--fn", "0.5", "-N", "16"]
+
+
+def bijam_cli(*args, cwd):
+    return subprocess.run([BIJAM, *args], cwd=cwd, check=True, capture_output=True,
+                          text=True).stdout
+
+
+class ReaderTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        d = cls.tmp.name
+        cls.summary = json.loads(bijam_cli("run", *QUICK, "--seed", "3", "--quiet", "--json",
+                                           "-o", "run.h5", cwd=d))
+        with open(os.path.join(d, "grid.toml"), "w") as f:
+            f.write('backend = "fire"\nN = 16\ndelta = [0.714285714, 0.5]\nfn = [0.5]\n'
+                    'seeds = [1, 2]\n')
+        bijam_cli("sweep", "grid.toml", "-o", "sweep.h5", "--jobs", "1", "--quiet", cwd=d)
+        cls.csv = list(csv.DictReader(io.StringIO(bijam_cli("table", "sweep.h5", "--csv",
+                                                            cwd=d))))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.tmp.name, name)
+
+    def test_run_result_is_what_bijam_printed(self):
+        run = bijam.load_run(self.path("run.h5"))
+        for key in ("phi_J1", "n_L1", "n_S1", "alpha1", "Z1", "N", "N_L", "N_S", "seed"):
+            self.assertEqual(run.result[key], self.summary[key], key)
+        self.assertEqual(run.result["backend"], "fire")
+        self.assertEqual(run.parameters["seed"], 3)
+
+    def test_traces_are_dataframes_along_phi(self):
+        run = bijam.load_run(self.path("run.h5"))
+        self.assertIn("decompression", run.traces)
+        trace = run.traces["decompression"]
+        for column in ("phi", "n_large", "n_small", "energy_per_particle"):
+            self.assertIn(column, trace.columns)
+        self.assertGreater(len(trace), 3)
+        # phi_J1 is a state of the decompression branch.
+        self.assertTrue((trace["phi"] == run.result["phi_J1"]).any())
+
+    def test_state_J1_reproduces_its_packing_fraction(self):
+        run = bijam.load_run(self.path("run.h5"))
+        disks = run.states["J1"]
+        self.assertEqual(len(disks), 16)
+        box = run.state_attributes["J1"]["box"]
+        phi = sum(math.pi * r * r for r in disks["radius"]) / box ** 2
+        self.assertAlmostEqual(phi, run.result["phi_J1"], places=12)
+        self.assertEqual(sorted(set(disks["species"])), [0, 1])
+
+    def test_sweep_table_is_what_bijam_table_prints(self):
+        sweep = bijam.load_sweep(self.path("sweep.h5"))
+        self.assertEqual(len(sweep.table), 4)
+        self.assertEqual(len(self.csv), 4)
+        for row in self.csv:
+            t = sweep.table.loc[int(row["task"])]
+            self.assertEqual(int(t["seed"]), int(row["seed"]))
+            self.assertEqual(t["status"], row["status"])
+            self.assertAlmostEqual(float(t["phi_J1"]), float(row["phi_J1"]), places=9)
+
+    def test_runs_by_task(self):
+        sweep = bijam.load_sweep(self.path("sweep.h5"))
+        self.assertEqual(sweep.stored_tasks, [0, 1, 2, 3])
+        for task in sweep.stored_tasks:
+            run = sweep.run(task)
+            self.assertEqual(run.result["phi_J1"], sweep.table.loc[task, "phi_J1"])
+        with self.assertRaises(KeyError):
+            sweep.run(99)
+        with self.assertRaises(ValueError):
+            bijam.load_run(self.path("sweep.h5"))
+        with self.assertRaises(ValueError):
+            bijam.load_sweep(self.path("run.h5"))
+
+
+if __name__ == "__main__":
+    unittest.main()
