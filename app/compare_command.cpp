@@ -33,7 +33,7 @@ CrosscheckRun run_of(const TableRow& r) {
   c.xs = r.number("xs");
   c.fn = r.number("fn");
   c.n = static_cast<std::size_t>(std::max(0.0, r.number("N")));
-  c.seed = static_cast<std::uint64_t>(std::max(0.0, r.number("seed")));
+  c.seed = r.unsigned_number("seed");
   c.finished = r.status != "failed";
   c.transitions = std::isfinite(r.number("transitions"))
                       ? static_cast<int>(std::lround(r.number("transitions")))

@@ -45,9 +45,11 @@ int DiagramCommand::execute() const {
   in.rows = c.rows.size();
   in.points = average_over_realisations(c.rows);
   try {
-    in.axis = parse_grid(c.header.grid_text, c.header.grid_path).composition_key == "fn"
-                  ? CompositionAxis::Fn
-                  : CompositionAxis::Xs;
+    const Grid grid = parse_grid(c.header.grid_text, c.header.grid_path);
+    in.axis = grid.composition_key == "fn" ? CompositionAxis::Fn : CompositionAxis::Xs;
+    for (const auto& [key, value] : grid.options)
+      if (key == "backbone" && value == "paper")
+        in.backbone = "backbone (Z >= 4)";
   } catch (const InputError&) {
     in.axis = infer_axis(in.points);
   }

@@ -88,6 +88,7 @@ int ExportCommand::execute() const {
   labels.z = s.z;
   for (ParticleClass c : s.cls)
     labels.cls.push_back(static_cast<int>(c));
+  labels.state = state_ == "J2" || state_ == "j2" ? "J2" : "J1";
   write_configuration_file(output_, s.packing, format, labels);
   const bool j1 = state_ == "J1" || state_ == "j1";
   std::cout << fmt::format("wrote state {} of {} (N = {}, phi = {:.6f}) to {} as {}\n",

@@ -1,8 +1,8 @@
 #include "app/output_rule.hpp"
 
+#include "compare/convergence_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
-#include "compare/convergence_file.hpp"
 #include "packing/error.hpp"
 #include "sweeps/sweep_file.hpp"
 
@@ -46,7 +46,8 @@ bool is_configuration_file(const std::string& path) {
   if (eol == std::string::npos)
     return false;
   const std::string comment = head.substr(eol + 1, head.find('\n', eol + 1) - eol - 1);
-  return comment.find("program=bijam") != std::string::npos ||
+  // Exports before program=bijam was written began with this column list.
+  return comment.find(" program=bijam") != std::string::npos ||
          comment.find("Properties=species:S:1:pos:R:3:radius:R:1") != std::string::npos;
 }
 

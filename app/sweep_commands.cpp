@@ -286,6 +286,9 @@ int TableCommand::execute() const {
           const std::string& v = name == "status" ? r.status : r.error;
           line.push_back(v);
           obj[name] = v;
+        } else if (col.kind == ColumnKind::UInt) {
+          line.push_back(r.text(name));
+          obj[name] = r.unsigned_number(name);
         } else if (col.kind == ColumnKind::Text) {
           line.push_back(r.text(name));
           obj[name] = r.find(name) && *r.find(name) ? nlohmann::json(r.text(name))

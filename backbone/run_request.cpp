@@ -3,7 +3,7 @@
 namespace bijam {
 
 void record_request_parameters(Parameters& p, const RunRequest& r) {
-  p.set("seed", static_cast<std::int64_t>(r.seed));
+  p.set("seed", std::uint64_t{r.seed});
   p.set("delta", r.composition.delta);
   p.set("xs_requested", r.composition.xs_requested);
   p.set("xs", r.composition.xs);

@@ -14,7 +14,8 @@
 
 namespace bijam {
 
-using ParameterValue = std::variant<bool, std::int64_t, double, std::string>;
+// Seeds are unsigned 64-bit (a seed beyond 2^63 must read back as typed).
+using ParameterValue = std::variant<bool, std::int64_t, std::uint64_t, double, std::string>;
 
 // Every parameter a run used, in the order it was recorded; stored as HDF5
 // attributes so a result file says how it was made.

@@ -54,14 +54,15 @@ std::string summary_text(const ConvergenceRun& r, const std::string& key) {
 }
 
 void write_table(hdf5::Group& g, const std::vector<ConvergenceRun>& runs) {
-  std::vector<std::int64_t> index, seed;
+  std::vector<std::int64_t> index;
+  std::vector<std::uint64_t> seed;
   std::vector<std::string> group, backend, damping, status, error, part;
   std::vector<double> rate;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const ConvergenceRun& r = runs[k];
     index.push_back(static_cast<std::int64_t>(k));
     group.push_back(r.result ? run_group(k) : std::string());
-    seed.push_back(static_cast<std::int64_t>(r.seed));
+    seed.push_back(r.seed);
     backend.push_back(r.backend);
     damping.push_back(r.damping);
     rate.push_back(r.rate);
@@ -71,7 +72,7 @@ void write_table(hdf5::Group& g, const std::vector<ConvergenceRun>& runs) {
   }
   g.write_int64s("run", index);
   g.write_strings("group", group);
-  g.write_int64s("seed", seed);
+  g.write_uint64s("seed", seed);
   g.write_strings("backend", backend);
   g.write_strings("damping", damping);
   g.write_doubles("rate", rate);
@@ -177,13 +178,13 @@ void write_verdict(hdf5::Group& g, const ConvergenceLine& l) {
   g.set_double("limit_difference", limit ? l.limit_difference : NAN);
   g.set_double("limit_difference_error", limit ? l.limit_difference_error : NAN);
   g.set_string("verdict", l.verdict);
-  std::vector<std::int64_t> seeds;
+  std::vector<std::uint64_t> seeds;
   std::vector<double> d;
   for (const auto& [seed, x] : l.differences) {
-    seeds.push_back(static_cast<std::int64_t>(seed));
+    seeds.push_back(seed);
     d.push_back(x);
   }
-  g.write_int64s("seeds", seeds);
+  g.write_uint64s("seeds", seeds);
   g.write_doubles("differences", d);
 }
 
@@ -202,6 +203,7 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
     f.set_string("kind", convergence_kind);
     f.set_int64("schema", convergence_schema);
     f.set_string("version", version);
+    write_build_provenance(f);
     const Composition& c = study.composition;
     f.set_double("delta", c.delta);
     f.set_double("xs_requested", c.xs_requested);
@@ -212,10 +214,10 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
     f.set_int64("N_S", static_cast<std::int64_t>(c.n_small));
     f.set_string("contact", study.contact);
     std::vector<std::string> seeds, rates;
-    std::vector<std::int64_t> seed_values;
+    std::vector<std::uint64_t> seed_values;
     for (std::uint64_t s : study.seeds) {
       seeds.push_back(std::to_string(s));
-      seed_values.push_back(static_cast<std::int64_t>(s));
+      seed_values.push_back(s);
     }
     for (double r : study.rates)
       rates.push_back(fmt::format("{:g}", r));
@@ -229,7 +231,7 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
     f.set_int64("runs", static_cast<std::int64_t>(analysis.runs));
     f.set_int64("failed", static_cast<std::int64_t>(analysis.failed));
     f.set_int64("unconverged", static_cast<std::int64_t>(analysis.unconverged));
-    f.write_int64s("seeds", seed_values);
+    f.write_uint64s("seeds", seed_values);
     f.write_doubles("rates", study.rates);
     {
       hdf5::Group t = f.create_group("table");

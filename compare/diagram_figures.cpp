@@ -288,12 +288,11 @@ plot 'slices.dat' using 2:4:1 with lines lw 1.5 lc palette notitle, \
 )";
 }
 
-std::string fig2_gp() {
-  return std::string(
-             "# Fig. 2: fractions of the disks in the backbone (Z >= 4) over (X_S, delta):\n"
-             "# n_L1 and n_S1 at the first transition, n_S2 - n_S1 at the second.\n"
-             "width = 1800; height = 600\nload 'common.gp'\nload 'values.gp'\n"
-             "set output 'fig2_fractions.png'\n") +
+std::string fig2_gp(const std::string& backbone) {
+  return "# Fig. 2: fractions of the disks in the " + backbone + " over (X_S, delta):\n" +
+         std::string("# n_L1 and n_S1 at the first transition, n_S2 - n_S1 at the second.\n"
+                     "width = 1800; height = 600\nload 'common.gp'\nload 'values.gp'\n"
+                     "set output 'fig2_fractions.png'\n") +
          map_setup + R"(set size ratio 1
 if (found) {
   set arrow 1 from xs_lo, delta_star to xs_star, delta_star nohead dt 2 lw 2.5 lc 'white' front
@@ -371,7 +370,7 @@ plot 'furnas.dat' using 1:4 with lines lw 2.5 lc 'black' title 'Furnas model', \
 
 } // namespace
 
-std::vector<DiagramFigure> figures() {
+std::vector<DiagramFigure> figures(const std::string& backbone) {
   return {
       {"fig1a_surface.gp", "fig1a_surface.png", "Fig. 1a: the phi_J surface",
        "The interpolated phi_J1 over (X_S, delta) with the measured grid averages: black "
@@ -387,9 +386,10 @@ std::vector<DiagramFigure> figures() {
        "measured first (circles) and second (triangles, dashed) transitions with standard "
        "deviations over realisations; dashed vertical: X_S* of the emerging point."},
       {"fig2_fractions.gp", "fig2_fractions.png", "Fig. 2: backbone fractions",
-       "Interpolated fractions of large (a) and small (b) disks with Z >= 4 at the first "
-       "transition, and (c) the residual n_S2 - n_S1 at the second (0 where a run found one "
-       "transition); white dashed: the emerging point."},
+       "Interpolated fractions of large (a) and small (b) disks in the " + backbone +
+           " at the first transition, and (c) the residual n_S2 - n_S1 at the second (0 where a "
+           "run found one "
+           "transition); white dashed: the emerging point."},
       {"figS3_overlap.gp", "figS3_overlap.png", "Fig. S3: mean overlap",
        "<alpha> at the first (circles) and second (triangles) transitions against X_S, "
        "coloured by delta, standard deviations over realisations (a lower bar is held at "
@@ -410,7 +410,7 @@ std::map<std::string, std::string> figure_files(const DiagramInput& input,
       {"furnas.dat", furnas_dat(a)},        {"features.dat", features_dat(a)},
       {"values.gp", values_gp(a)},          {"common.gp", common_gp},
       {"fig1a_surface.gp", fig1a_gp()},     {"fig1c_map.gp", fig1c_gp()},
-      {"fig1b_phi_vs_xs.gp", fig1b_gp()},   {"fig2_fractions.gp", fig2_gp()},
+      {"fig1b_phi_vs_xs.gp", fig1b_gp()},   {"fig2_fractions.gp", fig2_gp(input.backbone)},
       {"figS3_overlap.gp", figs3_gp()},     {"figS4_furnas.gp", figs4_gp()},
   };
   files["iso_labels.dat"] = iso_labels;

@@ -15,7 +15,8 @@ struct DiagramFigure {
 };
 
 // In the order report.md shows them.
-std::vector<DiagramFigure> figures();
+// `backbone`: what the runs' n_L and n_S count (DiagramInput::backbone), for labels.
+std::vector<DiagramFigure> figures(const std::string& backbone);
 
 // File name -> text of every .dat and .gp file the figures' scripts read.
 std::map<std::string, std::string> figure_files(const DiagramInput& input,

@@ -37,6 +37,14 @@ std::string plus_minus(double x, double err, int digits = 4) {
                           : std::string("–");
 }
 
+// A mean over realisations; one run has no spread, and "± 0.0000" would claim one.
+std::string mean_pm(const PointAverage::Stat& st, int digits = 4) {
+  if (st.count == 0)
+    return "–";
+  return st.count > 1 ? plus_minus(st.mean, st.std, digits)
+                      : fmt::format("{:.{}f} (1 run)", st.mean, digits);
+}
+
 // --- running gnuplot --------------------------------------------------------------------
 
 std::string check_gnuplot(const std::string& gnuplot, const fs::path& dir) {
@@ -188,9 +196,11 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
     s += fmt::format("phi_mono = {:.5f}, given with --phi-mono (the data's monodisperse "
                      "value, from {}, is {:.5f}).",
                      a.phi_mono, a.mono.source, a.mono.phi);
+  else if (a.mono.points > 1)
+    s += fmt::format("phi_mono = {:.5f} ± {:.5f}, the mean phi_J1 over {} points: {}.", a.phi_mono,
+                     a.mono.std, a.mono.points, a.mono.source);
   else
-    s += fmt::format("phi_mono = {:.5f} ± {:.5f}, the mean phi_J1 over {} point(s): {}.",
-                     a.phi_mono, a.mono.std, a.mono.points, a.mono.source);
+    s += fmt::format("phi_mono = {:.5f}, phi_J1 at 1 point: {}.", a.phi_mono, a.mono.source);
   s += fmt::format(" The limits phi_mono/(1 - X_S) and phi_mono/(phi_mono + (1 - phi_mono) "
                    "X_S) cross at **X_S* = (1 - phi_mono)/(2 - phi_mono) = {:.4f}**, where "
                    "the model peaks at phi_J = {:.4f}.",
@@ -206,7 +216,7 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
        "phi_J near (delta, X_S) = (0.8, 0.4) and (0.35, 0.05), and phi_mono ~ 0.81, hence a "
        "Furnas crossing at 0.16.\n\n";
   s += "## Figures\n\n";
-  for (const DiagramFigure& f : figures())
+  for (const DiagramFigure& f : figures(in.backbone))
     s += fmt::format("### {}\n\n![{}]({})\n\n{} Script: `{}`.\n\n", f.title, f.title, f.png,
                      f.caption, f.script);
 
@@ -224,8 +234,7 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
       const double d = g.delta[i], c = g.composition[j];
       s += fmt::format("| {:.4g} | {:.4f} | {:.4f} | {} | {} | {} | {} | {} |\n", d, g.xs(d, c),
                        g.fn(d, c), cell(ns_over_nl(g.xs(d, c), d), 3), p->runs, p->two,
-                       plus_minus(mean_or_nan(p->phi_j1), p->phi_j1.std),
-                       plus_minus(mean_or_nan(p->phi_j2), p->phi_j2.std));
+                       mean_pm(p->phi_j1), mean_pm(p->phi_j2));
     }
   s += "\n";
 
@@ -294,7 +303,7 @@ DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOpti
 
     for (const auto& [name, text] : figure_files(input, a))
       write_report_file(temp / name, text);
-    for (const DiagramFigure& f : figures()) {
+    for (const DiagramFigure& f : figures(input.backbone)) {
       render(options.gnuplot, temp, f);
       summary.figures.push_back(f.png);
     }

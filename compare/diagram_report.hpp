@@ -19,6 +19,8 @@ struct DiagramInput {
   CompositionAxis axis = CompositionAxis::Xs;
   std::size_t rows = 0; // runs in the table, failed ones included
   std::vector<PointAverage> points;
+  // What the runs' n_L and n_S count: the grid's [options] backbone rule.
+  std::string backbone = "rigid cluster (pruned backbone)";
 };
 
 struct DiagramOptions {

@@ -193,13 +193,15 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
                      data);
   s += "     [i=0:3:1] '+' using (mx(i)):(my(i)):(mw(i)):(mh(i)) with boxxyerror fs solid 1.0 "
        "noborder lc rgb 'white' notitle, \\\n";
-  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb backbone title \"Z ≥ 4 backbone ({})\", "
+  // Colours are by Z (the paper's Fig. 3); the backbone the run used may be the
+  // pruned rigid cluster, so the legend names Z, not "backbone".
+  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb backbone title \"Z ≥ 4 ({})\", "
                    "\\\n",
                    counts[2]);
-  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb marginal title \"Z = 3 marginal ({})\", "
+  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb marginal title \"Z = 3 ({})\", "
                    "\\\n",
                    counts[1]);
-  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb rattler title \"Z < 3 rattler ({})\", "
+  s += fmt::format("     NaN with points pt 7 ps 3 lc rgb rattler title \"Z < 3 ({})\", "
                    "\\\n",
                    counts[0]);
   s += fmt::format("     NaN with points pt 6 ps 3.5 lw 2 lc rgb outline title \"large ({}): "
@@ -255,8 +257,12 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
                    "cL = {}; cS = {}\n",
                    of_all ? 4 : 2, of_all ? 5 : 3);
   s += "set xlabel \"φ\"\n";
-  s += of_all ? "set ylabel \"fraction in the backbone (Z ≥ 4), over N\"\n"
-              : "set ylabel \"fraction of each species in the backbone (Z ≥ 4)\"\n";
+  const ParameterValue* rule = run.parameters.find("backbone_rule");
+  const bool paper =
+      rule && std::holds_alternative<std::string>(*rule) && std::get<std::string>(*rule) == "paper";
+  const char* backbone = paper ? "backbone (Z ≥ 4)" : "rigid cluster (pruned: Z < 3 removed)";
+  s += of_all ? fmt::format("set ylabel \"fraction in the {}, over N\"\n", backbone)
+              : fmt::format("set ylabel \"fraction of each species in the {}\"\n", backbone);
   s += "set autoscale xfix\nset yrange [-0.02:1.02]\nset key left top box opaque\nset grid\n";
   const Transitions& tr = run.transitions;
   if (tr.count > 0) {

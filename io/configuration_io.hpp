@@ -47,8 +47,9 @@ bool configuration_format_from_extension(const std::string& path, ConfigurationF
 // backbone's ParticleClass (0 rattler, 1 marginal, 2 backbone), as plain integers
 // because packing/ sits below backbone/. Empty vectors leave the columns out.
 struct DiskLabels {
-  std::vector<int> z;
-  std::vector<int> cls;
+  std::vector<int> z;   // per-disk contact number, written as the column "coordination"
+  std::vector<int> cls; // 0 rattler, 1 marginal, 2 backbone
+  std::string state;    // e.g. "J1": named on the extended XYZ comment line when given
 };
 
 // Throws InputError if labels are given for a different number of disks.

@@ -202,14 +202,27 @@ ReadConfiguration read_extended_xyz(std::istream& is, const std::string& name) {
   return finish(std::move(raw), name);
 }
 
+// What ASE and OVITO read without help: an integer type column (1 large, 2 small,
+// as in the LAMMPS files; ASE takes species strings as chemical symbols, and "Z" as
+// atomic numbers, so neither is used), radius, and phi, delta and the state as
+// key=value pairs beside Lattice, Properties and pbc on the comment line.
 void write_extended_xyz(std::ostream& out, const Packing& p, const DiskLabels& labels) {
   const std::string l = exact(p.box);
+  double r_large = 0.0, r_small = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    (p.species[i] == Species::Large ? r_large : r_small) = p.radius[i];
   out << p.size() << "\n";
   out << "Lattice=\"" << l << " 0 0 0 " << l << " 0 0 0 " << exact(z_thickness)
-      << "\" Properties=species:S:1:pos:R:3:radius:R:1" << (labels.z.empty() ? "" : ":Z:I:1")
-      << (labels.cls.empty() ? "" : ":class:I:1") << " pbc=\"T T F\"\n";
+      << "\" Properties=type:I:1:pos:R:3:radius:R:1"
+      << (labels.z.empty() ? "" : ":coordination:I:1") << (labels.cls.empty() ? "" : ":class:I:1")
+      << " pbc=\"T T F\" phi=" << exact(p.phi());
+  if (r_large > 0.0 && r_small > 0.0)
+    out << " delta=" << exact(r_small / r_large);
+  if (!labels.state.empty())
+    out << " state=" << labels.state;
+  out << " program=bijam units=d_L\n";
   for (std::size_t i = 0; i < p.size(); ++i)
-    out << (p.species[i] == Species::Large ? "L" : "S") << " " << coordinate(p, i, 0) << " "
+    out << (p.species[i] == Species::Large ? 1 : 2) << " " << coordinate(p, i, 0) << " "
         << coordinate(p, i, 1) << " 0 " << exact(p.radius[i]) << label_columns(labels, i) << "\n";
 }
 

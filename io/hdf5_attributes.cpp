@@ -62,10 +62,9 @@ OpenAttribute open_attribute(hid_t loc, const std::string& where, std::string_vi
 } // namespace
 
 void Group::set_string(std::string_view name, std::string_view value) {
-  Handle t = utf8_string_type();
   const std::string v(value);
-  const char* p = v.c_str();
-  write_attribute(id(), path_, name, t.get(), t.get(), &p);
+  Handle t = fixed_utf8_type(v.size() + 1);
+  write_attribute(id(), path_, name, t.get(), t.get(), v.c_str());
 }
 
 void Group::set_double(std::string_view name, double value) {
@@ -146,6 +145,7 @@ std::string Group::get_string(std::string_view name) const {
     return out;
   }
   const std::size_t size = H5Tget_size(a.type.get());
+  check_fits_file(id(), a.type.get(), 1, what);
   std::string buf(size, '\0');
   check(H5Aread(a.attr.get(), a.type.get(), buf.data()), what);
   buf.resize(std::strlen(buf.c_str()));

@@ -2,6 +2,8 @@
 
 #include "io/hdf5_internal.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <utility>
 
@@ -57,8 +59,12 @@ OpenDataset open_dataset(hid_t loc, const std::string& where, std::string_view n
   d.dims.resize(static_cast<std::size_t>(rank));
   check(H5Sget_simple_extent_dims(d.space.get(), d.dims.data(), nullptr), what);
   d.count = 1;
-  for (hsize_t x : d.dims)
+  for (hsize_t x : d.dims) {
+    if (x > 0 && d.count > SIZE_MAX / x)
+      throw Error("dataset " + p + " claims more values than memory holds (damaged)");
     d.count *= static_cast<std::size_t>(x);
+  }
+  check_fits_file(loc, d.type.get(), d.count, what);
   return d;
 }
 
@@ -97,13 +103,21 @@ void Group::write_uint8s(std::string_view name, const std::vector<std::uint8_t>&
 }
 
 void Group::write_strings(std::string_view name, const std::vector<std::string>& v) {
-  std::vector<const char*> ptrs;
-  ptrs.reserve(v.size());
+  std::size_t width = 1;
   for (const auto& s : v)
-    ptrs.push_back(s.c_str());
-  Handle t = utf8_string_type();
+    width = std::max(width, s.size() + 1);
+  std::vector<char> packed(width * v.size(), '\0');
+  for (std::size_t k = 0; k < v.size(); ++k)
+    std::memcpy(packed.data() + k * width, v[k].data(), v[k].size());
+  Handle t = fixed_utf8_type(width);
   const hsize_t dims[1] = {v.size()};
-  write_dataset(id(), path_, name, 1, dims, t.get(), t.get(), ptrs.data(), v.empty());
+  write_dataset(id(), path_, name, 1, dims, t.get(), t.get(), packed.data(), v.empty());
+}
+
+void Group::write_uint64s(std::string_view name, const std::vector<std::uint64_t>& v) {
+  const hsize_t dims[1] = {v.size()};
+  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_UINT64, H5T_NATIVE_UINT64, v.data(),
+                v.empty());
 }
 
 void Group::write_matrix(std::string_view name, const std::vector<double>& data, std::size_t rows,
@@ -122,6 +136,10 @@ std::vector<double> Group::read_doubles(std::string_view name) const {
 
 std::vector<std::int64_t> Group::read_int64s(std::string_view name) const {
   return read_numbers<std::int64_t>(id(), path_, name, H5T_INTEGER, "integers", H5T_NATIVE_INT64);
+}
+
+std::vector<std::uint64_t> Group::read_uint64s(std::string_view name) const {
+  return read_numbers<std::uint64_t>(id(), path_, name, H5T_INTEGER, "integers", H5T_NATIVE_UINT64);
 }
 
 std::vector<std::uint8_t> Group::read_uint8s(std::string_view name) const {

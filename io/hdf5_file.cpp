@@ -3,6 +3,8 @@
 #include "io/atomic_file.hpp"
 #include "io/hdf5_internal.hpp"
 
+#include <algorithm>
+
 #include <cstring>
 #include <type_traits>
 #include <utility>
@@ -95,6 +97,25 @@ Handle utf8_string_type() {
   check(H5Tset_size(t.get(), H5T_VARIABLE), "set string size");
   check(H5Tset_cset(t.get(), H5T_CSET_UTF8), "set string charset");
   return t;
+}
+
+Handle fixed_utf8_type(std::size_t bytes) {
+  Handle t = type_handle(H5Tcopy(H5T_C_S1), "copy string type");
+  check(H5Tset_size(t.get(), std::max<std::size_t>(bytes, 1)), "set string size");
+  check(H5Tset_strpad(t.get(), H5T_STR_NULLTERM), "set string padding");
+  check(H5Tset_cset(t.get(), H5T_CSET_UTF8), "set string charset");
+  return t;
+}
+
+void check_fits_file(hid_t loc, hid_t type, std::size_t count, const std::string& what) {
+  const std::size_t size = H5Tget_size(type);
+  Handle file(check_id(H5Iget_file_id(loc), what), H5Fclose);
+  hsize_t bytes = 0;
+  check(H5Fget_filesize(file.get(), &bytes), what);
+  if (size == 0 || (count > 0 && count > bytes / size + 1))
+    throw Error(what + ": it claims " + std::to_string(count) + " values of " +
+                std::to_string(size) + " bytes, more than the file's " + std::to_string(bytes) +
+                " bytes hold (damaged)");
 }
 
 Handle bool_type() {
@@ -258,6 +279,9 @@ File File::create(const std::string& path) {
   check(H5Pset_attr_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
         "track attribute order");
   Handle fapl = file_access_plist();
+  // The 1.8 format and later checksum every object header and the superblock, so a
+  // damaged file is refused as such instead of being followed into garbage.
+  check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "set format bounds");
   hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   return File(Handle(check_id(f, "cannot create HDF5 file '" + path + "'"), H5Fclose), path + ":/");
 }

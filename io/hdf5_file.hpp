@@ -72,7 +72,9 @@ public:
   std::vector<std::string> links() const;
 
   // Scalar attributes. Bools are stored as an 8-bit enum {FALSE = 0, TRUE = 1},
-  // the type h5py reads as numpy.bool_; strings as variable-length UTF-8.
+  // the type h5py reads as numpy.bool_; strings as fixed-length UTF-8 (h5py reads
+  // them as bytes: .decode(), or python/bijam), so no string lives in the global
+  // heap, whose damaged entries libhdf5 would follow into a crash.
   void set_string(std::string_view name, std::string_view value);
   void set_double(std::string_view name, double value);
   void set_int64(std::string_view name, std::int64_t value);
@@ -91,6 +93,7 @@ public:
   // Datasets. 1-D of any length (zero included); a matrix is rows x cols, row-major.
   void write_doubles(std::string_view name, const std::vector<double>& v);
   void write_int64s(std::string_view name, const std::vector<std::int64_t>& v);
+  void write_uint64s(std::string_view name, const std::vector<std::uint64_t>& v);
   void write_uint8s(std::string_view name, const std::vector<std::uint8_t>& v);
   void write_strings(std::string_view name, const std::vector<std::string>& v);
   void write_matrix(std::string_view name, const std::vector<double>& data, std::size_t rows,
@@ -98,6 +101,7 @@ public:
 
   std::vector<double> read_doubles(std::string_view name) const;
   std::vector<std::int64_t> read_int64s(std::string_view name) const;
+  std::vector<std::uint64_t> read_uint64s(std::string_view name) const;
   std::vector<std::uint8_t> read_uint8s(std::string_view name) const;
   std::vector<std::string> read_strings(std::string_view name) const;
   Matrix read_matrix(std::string_view name) const;

@@ -24,8 +24,16 @@ std::string z(std::string_view s);
 std::string join(const std::string& parent, std::string_view name);
 
 Handle type_handle(hid_t id, const std::string& what);
-// Variable-length UTF-8, the type h5py reads as str.
+// Variable-length UTF-8: only for reading files of other writers (bijam writes
+// fixed-length strings, see fixed_utf8_type).
 Handle utf8_string_type();
+// Fixed-length UTF-8 of `bytes` bytes, NUL-terminated. Its characters live in the
+// attribute or dataset itself, not in the file's global heap, whose damaged
+// entries libhdf5 follows without checks (a flipped byte crashed H5HG_read).
+Handle fixed_utf8_type(std::size_t bytes);
+// Throws Error unless `count` values of `type` can be stored in the file that
+// holds `loc`: a damaged dataspace must not make a reader allocate terabytes.
+void check_fits_file(hid_t loc, hid_t type, std::size_t count, const std::string& what);
 // An 8-bit enum {FALSE = 0, TRUE = 1}, the type h5py reads as numpy.bool_.
 Handle bool_type();
 Handle scalar_space();

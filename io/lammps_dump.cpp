@@ -135,7 +135,7 @@ void write_lammps_dump(std::ostream& out, const Packing& p, const DiskLabels& la
   out << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" << p.size() << "\n";
   out << "ITEM: BOX BOUNDS pp pp pp\n0 " << l << "\n0 " << l << "\n"
       << exact(-0.5 * z_thickness) << " " << exact(0.5 * z_thickness) << "\n";
-  out << "ITEM: ATOMS id type x y z radius" << (labels.z.empty() ? "" : " z_contacts")
+  out << "ITEM: ATOMS id type x y z radius" << (labels.z.empty() ? "" : " coordination")
       << (labels.cls.empty() ? "" : " class") << "\n";
   for (std::size_t i = 0; i < p.size(); ++i)
     out << i + 1 << " " << lammps_type(p.species[i]) << " " << coordinate(p, i, 0) << " "

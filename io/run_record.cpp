@@ -67,6 +67,8 @@ void write_parameter(Group& g, const std::string& key, const ParameterValue& v) 
           g.set_bool(key, x);
         else if constexpr (std::is_same_v<T, std::int64_t>)
           g.set_int64(key, x);
+        else if constexpr (std::is_same_v<T, std::uint64_t>)
+          g.set_uint64(key, x);
         else if constexpr (std::is_same_v<T, double>)
           g.set_double(key, x);
         else
@@ -82,7 +84,7 @@ ParameterValue read_parameter(const Group& g, const std::string& key) {
   case hdf5::AttributeKind::Int64:
     return g.get_int64(key);
   case hdf5::AttributeKind::UInt64:
-    return static_cast<std::int64_t>(g.get_uint64(key));
+    return g.get_uint64(key);
   case hdf5::AttributeKind::Double:
     return g.get_double(key);
   case hdf5::AttributeKind::String:
@@ -203,6 +205,15 @@ FullState read_state(const Group& states, const std::string& name) {
     throw hdf5::Error(
         fmt::format("{}/positions is {} x {}, expected {} x 2", g.path(), pos.rows, pos.cols, n));
   s.packing.pos = pos.data;
+  // A damaged number must not reach a picture or an export as a NaN or a zero box.
+  if (!(std::isfinite(s.packing.box) && s.packing.box > 0.0))
+    throw hdf5::Error(fmt::format("{} has box {}", g.path(), s.packing.box));
+  for (double r : s.packing.radius)
+    if (!(std::isfinite(r) && r > 0.0 && r < s.packing.box))
+      throw hdf5::Error(fmt::format("{}/radii holds {}", g.path(), r));
+  for (double x : s.packing.pos)
+    if (!std::isfinite(x))
+      throw hdf5::Error(fmt::format("{}/positions holds {}", g.path(), x));
   const std::vector<std::uint8_t> species = g.read_uint8s("species");
   const std::vector<std::int64_t> z = g.read_int64s("z");
   const std::vector<std::uint8_t> cls = g.read_uint8s("class");
@@ -247,9 +258,17 @@ SummaryValue count(std::size_t n) {
 
 // ---- write / read -------------------------------------------------------------
 
+void write_build_provenance(Group& root) {
+  root.set_string("build_compiler", bijam::build_compiler);
+  root.set_string("build_flags", bijam::build_flags);
+  root.set_string("build_arch", bijam::build_arch);
+  root.set_string("build_instruction_set", bijam::build_instruction_set);
+}
+
 void write_run(Group& root, const RunResult& r) {
   root.set_string("program", result_program);
   root.set_string("version", bijam::version);
+  write_build_provenance(root);
   root.set_int64("schema_version", result_schema);
   root.set_string("backend", r.backend);
   root.set_string("contact", r.contact);
@@ -385,7 +404,10 @@ RunResult read_run_file(const std::string& path) {
       throw InputError(fmt::format("{}: schema {} not supported (this bijam {} reads schema {})",
                                    path, schema, bijam::version, result_schema));
     return read_run(f);
-  } catch (const hdf5::Error& e) {
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // hdf5::Error, or what a damaged size or code runs into (bad_alloc, out_of_range).
     throw InputError(fmt::format("{} is a damaged bijam result file: {}", path, e.what()));
   }
 }
@@ -399,9 +421,7 @@ Summary run_summary(const RunResult& r) {
   put("backend", ParameterValue(r.backend));
   put("contact", ParameterValue(r.contact));
   put("minimiser", r.minimiser.empty() ? SummaryValue() : ParameterValue(r.minimiser));
-  // JSON readers (and pandas) take an int64 more readily than a uint64; a seed
-  // beyond 2^63 is not one anybody types.
-  put("seed", ParameterValue(static_cast<std::int64_t>(r.seed)));
+  put("seed", ParameterValue(std::uint64_t{r.seed}));
   put("delta", number(c.delta));
   put("xs", number(c.xs));
   put("xs_requested", number(c.xs_requested));

@@ -30,6 +30,10 @@ inline constexpr const char* result_program = "bijam";
 inline constexpr std::int64_t result_schema = 1;
 
 void write_run(hdf5::Group& root, const RunResult& result);
+// build_compiler, build_flags, build_arch (-march), build_instruction_set: how the
+// binary that writes a file was built, on every file's root (results are bitwise
+// reproducible between builds that agree on these).
+void write_build_provenance(hdf5::Group& root);
 // Reads what write_run wrote; throws hdf5::Error for a missing or mistyped piece.
 RunResult read_run(const hdf5::Group& root);
 

@@ -26,7 +26,7 @@ std::vector<Column> make_columns() {
           {"N_L", K::Int},
           {"N_S", K::Int},
           {"NS_over_NL", K::Double},
-          {"seed", K::Int},
+          {"seed", K::UInt},
           {"converged", K::Int},
           {"transitions", K::Int},
           {"phi_J1", K::Double},
@@ -97,8 +97,21 @@ std::string TableRow::text(const std::string& key) const {
     return {};
   if (const auto* s = std::get_if<std::string>(&**v))
     return *s;
+  if (const auto* u = std::get_if<std::uint64_t>(&**v))
+    return std::to_string(*u);
   const double x = to_number(**v);
   return fmt::format("{:.10g}", x);
+}
+
+std::uint64_t TableRow::unsigned_number(const std::string& key) const {
+  const SummaryValue* v = find(key);
+  if (!v || !*v)
+    return 0;
+  if (const auto* u = std::get_if<std::uint64_t>(&**v))
+    return *u;
+  if (const auto* i = std::get_if<std::int64_t>(&**v))
+    return *i < 0 ? 0 : static_cast<std::uint64_t>(*i);
+  return 0;
 }
 
 TableRow row_from_result(const Task& task, const RunResult& result) {
@@ -126,7 +139,7 @@ TableRow row_from_failure(const Task& task, const Grid& grid, const std::string&
   put(row.values, "delta", task.delta);
   put(row.values, grid.composition_key == "xs" ? "xs_requested" : "fn", task.composition);
   put(row.values, "N", static_cast<std::int64_t>(grid.n));
-  put(row.values, "seed", static_cast<std::int64_t>(task.seed));
+  put(row.values, "seed", std::uint64_t{task.seed});
   put(row.values, "transitions", std::int64_t{0});
   return row;
 }
@@ -151,6 +164,11 @@ void write_table(hdf5::Group& group, const std::vector<TableRow>& rows) {
       for (const auto& r : rows)
         v.push_back(r.text(name));
       group.write_strings(name, v);
+    } else if (col.kind == ColumnKind::UInt) {
+      std::vector<std::uint64_t> v;
+      for (const auto& r : rows)
+        v.push_back(r.unsigned_number(name));
+      group.write_uint64s(name, v);
     } else if (col.kind == ColumnKind::Int) {
       // Integers have no missing-value marker; -1 stands for absent (a failed task).
       std::vector<std::int64_t> v;
@@ -190,6 +208,10 @@ std::vector<TableRow> read_table(const hdf5::Group& group) {
         else
           rows[k].values.emplace_back(name, v[k].empty() ? SummaryValue() : SummaryValue(v[k]));
       }
+    } else if (col.kind == ColumnKind::UInt) {
+      const auto v = group.read_uint64s(name);
+      for (std::size_t k = 0; k < rows.size() && k < v.size(); ++k)
+        rows[k].values.emplace_back(name, SummaryValue(v[k]));
     } else if (col.kind == ColumnKind::Int) {
       const auto v = group.read_int64s(name);
       for (std::size_t k = 0; k < rows.size() && k < v.size(); ++k)

@@ -22,13 +22,15 @@ struct TableRow {
   // The value as a number, or NaN when absent or not numeric.
   double number(const std::string& key) const;
   std::string text(const std::string& key) const;
+  // An unsigned value (a seed) exactly; 0 when absent.
+  std::uint64_t unsigned_number(const std::string& key) const;
 };
 
 TableRow row_from_result(const Task& task, const RunResult& result);
 TableRow row_from_failure(const Task& task, const Grid& grid, const std::string& error);
 
 // The table's columns in order, each with how it is stored.
-enum class ColumnKind { Int, Double, Text };
+enum class ColumnKind { Int, UInt, Double, Text }; // UInt: seeds, all 64 bits
 struct Column {
   const char* name;
   ColumnKind kind;

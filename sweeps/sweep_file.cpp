@@ -34,6 +34,7 @@ void write_sweep_file(const std::string& path, const SweepHeader& header,
     f.set_string("kind", sweep_kind);
     f.set_int64("schema", sweep_schema);
     f.set_string("version", version);
+    write_build_provenance(f);
     f.set_string("grid_text", header.grid_text);
     f.set_string("grid_hash", header.grid_hash);
     f.set_string("grid_path", header.grid_path);
@@ -61,7 +62,7 @@ bool is_sweep_file(const std::string& path) {
   try {
     const hdf5::File f = hdf5::File::open(path);
     return f.has_attribute("kind") && f.get_string("kind") == sweep_kind;
-  } catch (const hdf5::Error&) {
+  } catch (const std::exception&) {
     return false;
   }
 }
@@ -82,19 +83,36 @@ SweepContents read_sweep_file(const std::string& path) {
     c.header.grid_path = f.get_string("grid_path");
     c.header.backend = f.get_string("backend");
     c.header.shard = f.get_string("shard");
-    c.header.grid_tasks = static_cast<std::size_t>(f.get_int64("grid_tasks"));
+    const std::int64_t grid_tasks = f.get_int64("grid_tasks");
+    if (grid_tasks < 0 || grid_tasks > static_cast<std::int64_t>(max_grid_tasks))
+      throw hdf5::Error(
+          fmt::format("grid_tasks = {} is outside [0, {}]", grid_tasks, max_grid_tasks));
+    c.header.grid_tasks = static_cast<std::size_t>(grid_tasks);
     c.rows = read_table(f.open_group("table"));
+    for (const TableRow& r : c.rows)
+      if (r.task >= c.header.grid_tasks)
+        throw hdf5::Error(
+            fmt::format("the table holds task {} of a grid of {}", r.task, c.header.grid_tasks));
     return c;
-  } catch (const hdf5::Error& e) {
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
     throw InputError(fmt::format("{} is damaged: {}", path, e.what()));
   }
 }
 
 RunResult read_sweep_run(const std::string& path, std::size_t task) {
-  const hdf5::File f = hdf5::File::open(path);
-  if (!f.has_group("runs") || !f.open_group("runs").has_group(run_group_name(task)))
-    throw InputError(fmt::format("{} holds no stored run for task {}", path, task));
-  return read_run(f.open_group("runs").open_group(run_group_name(task)));
+  (void)read_sweep_file(path); // what it is, and that its header and table are whole
+  try {
+    const hdf5::File f = hdf5::File::open(path);
+    if (!f.has_group("runs") || !f.open_group("runs").has_group(run_group_name(task)))
+      throw InputError(fmt::format("{} holds no stored run for task {}", path, task));
+    return read_run(f.open_group("runs").open_group(run_group_name(task)));
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{} is damaged (task {}): {}", path, task, e.what()));
+  }
 }
 
 } // namespace bijam

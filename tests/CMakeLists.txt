@@ -36,3 +36,14 @@ add_test(NAME install_consumer
 add_test(NAME python_reader COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/tests/test_reader.py)
 set_tests_properties(python_reader PROPERTIES ENVIRONMENT "BIJAM_EXECUTABLE=$<TARGET_FILE:bijam>"
                                               SKIP_RETURN_CODE 77)
+# Extended XYZ as ASE reads it (python3-ase); exit 77 = skipped, with the reason.
+add_test(NAME python_ase_xyz COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/tests/test_ase_xyz.py)
+set_tests_properties(python_ase_xyz PROPERTIES ENVIRONMENT "BIJAM_EXECUTABLE=$<TARGET_FILE:bijam>"
+                                               SKIP_RETURN_CODE 77)
+
+# The default build against one for another instruction set (builds bijam again).
+add_test(NAME reproducible_across_instruction_sets
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDEFAULT_BIJAM=$<TARGET_FILE:bijam>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/x86-64-v3 -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_build/check.cmake)
+set_tests_properties(reproducible_across_instruction_sets PROPERTIES LABELS validation)

@@ -198,12 +198,16 @@ TEST_CASE("the written headers are what the viewers expect", "[io]") {
   CHECK(xyz[0] == "20");
   const std::string l = fmt::format("{}", p.box);
   CHECK(xyz[1].find("Lattice=\"" + l + " 0 0 0 " + l + " 0 0 0 1\"") != std::string::npos);
-  CHECK(xyz[1].find("Properties=species:S:1:pos:R:3:radius:R:1:Z:I:1:class:I:1") !=
+  CHECK(xyz[1].find("Properties=type:I:1:pos:R:3:radius:R:1:coordination:I:1:class:I:1") !=
         std::string::npos);
+  CHECK(xyz[1].find(" pbc=\"T T F\"") != std::string::npos);
+  CHECK(xyz[1].find(fmt::format(" phi={} ", p.phi())) != std::string::npos);
+  CHECK(xyz[1].find(" delta=0.5 ") != std::string::npos);
+  CHECK(xyz[2].rfind("1 ", 0) == 0); // type 1: large
   const auto dump = lines_of(text_of(p, ConfigurationFormat::LammpsDump, labels));
   CHECK(dump[0] == "ITEM: TIMESTEP");
   CHECK(dump[4] == "ITEM: BOX BOUNDS pp pp pp");
-  CHECK(dump[8] == "ITEM: ATOMS id type x y z radius z_contacts class");
+  CHECK(dump[8] == "ITEM: ATOMS id type x y z radius coordination class");
   const auto data = lines_of(text_of(p, ConfigurationFormat::LammpsData));
   CHECK(data[2] == "20 atoms");
   CHECK(data[find_line(data, "Atoms")] == "Atoms # sphere");

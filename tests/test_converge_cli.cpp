@@ -55,7 +55,7 @@ TEST_CASE("A tiny strain-rate study: record, report, verdicts, and a resume that
     const std::vector<double> rate = table.read_doubles("rate");
     CHECK(std::count(rate.begin(), rate.end(), 1e-3) == 2);
     CHECK(table.read_doubles("phi_J1").size() == 6);
-    CHECK(table.read_int64s("seed").size() == 6);
+    CHECK(table.read_uint64s("seed").size() == 6);
     CHECK(f.open_group("runs").links().size() == 6);
     const bijam::hdf5::Group fit = f.open_group("fits").open_group("overdamped_J1");
     CHECK(fit.read_doubles("rate").size() == 2);

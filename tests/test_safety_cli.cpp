@@ -179,6 +179,22 @@ TEST_CASE("grid files: exact unsigned seeds, no repeats, sizes that fit", "[cli]
   refused("sweep g.toml -o o.h5", dir, "N must be an integer from 2 to 10000000");
 }
 
+TEST_CASE("a seed beyond 2^63 stays unsigned in a grid", "[cli]") {
+  TempDir dir("bigseed"), capture("capture");
+  write(dir.path / "g.toml", "backend = \"fire\"\nN = 16\nfn = [0.5]\ndelta = [0.714285714]\n"
+                             "seeds = [\"18446744073709551615\"]\n");
+  const Outcome o = run_bijam("sweep g.toml -o o.h5 --quiet", dir.path, capture.path);
+  INFO(o.err);
+  REQUIRE(o.status == 0);
+  const Outcome t = run_bijam("table o.h5 --csv", dir.path, capture.path);
+  CHECK(t.out.find("18446744073709551615") != std::string::npos);
+  const Outcome j = run_bijam("table o.h5 --json", dir.path, capture.path);
+  CHECK(j.out.find("\"seed\":18446744073709551615") != std::string::npos);
+  const Outcome r = run_bijam("run " + quick + " --seed 9223372036854775808 --quiet --json -o r.h5",
+                              dir.path, capture.path);
+  CHECK(r.out.find("\"seed\":9223372036854775808") != std::string::npos);
+}
+
 TEST_CASE("sweeps: a lock against a second writer, stale temporaries removed, missing tasks "
           "said",
           "[cli]") {

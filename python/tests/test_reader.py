@@ -55,6 +55,15 @@ class ReaderTest(unittest.TestCase):
         self.assertEqual(run.result["backend"], "fire")
         self.assertEqual(run.parameters["seed"], 3)
 
+    def test_every_file_says_how_its_binary_was_built(self):
+        run = bijam.load_run(self.path("run.h5"))
+        sweep = bijam.load_sweep(self.path("sweep.h5"))
+        for attributes in (run.attributes, sweep.attributes):
+            for key in ("build_compiler", "build_flags", "build_arch", "build_instruction_set"):
+                self.assertTrue(attributes[key], key)
+            self.assertIn("x86-64", attributes["build_instruction_set"])
+            self.assertIn("-O", attributes["build_flags"])
+
     def test_traces_are_dataframes_along_phi(self):
         run = bijam.load_run(self.path("run.h5"))
         self.assertIn("decompression", run.traces)
