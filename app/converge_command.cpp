@@ -269,7 +269,7 @@ int ConvergeCommand::execute() const {
       for (std::uint64_t s : seeds)
         add({s, "dem", d, r.value}, r.text);
 
-  const std::string parts = output_ + ".parts";
+  const std::string parts = sibling_path(output_, ".parts");
   std::vector<std::string> inputs;
   for (std::size_t k = 0; k + 1 < pass.common.size(); ++k)
     if (pass.common[k] == "--init")

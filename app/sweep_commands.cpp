@@ -15,7 +15,9 @@
 #include <csignal>
 #include <filesystem>
 #include <fmt/format.h>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <unistd.h>
@@ -110,6 +112,24 @@ extern "C" void on_sweep_signal(int sig) {
   ::_exit(128 + sig);
 }
 
+// On a terminal the per-packing lines redraw one line; redirected, every line stays
+// (a log keeps the whole history).
+std::function<void(const std::string&)> progress_printer() {
+  if (!::isatty(STDERR_FILENO))
+    return [](const std::string& line) { std::cerr << line << std::endl; };
+  auto open = std::make_shared<bool>(false);
+  return [open](const std::string& line) {
+    const bool per_packing = line.find(" done, ") != std::string::npos;
+    if (per_packing) {
+      std::cerr << "\r\033[K" << line << std::flush;
+      *open = true;
+      return;
+    }
+    std::cerr << (*open ? "\n" : "") << line << std::endl;
+    *open = false;
+  };
+}
+
 void report_interruptions() {
   struct sigaction sa {};
   sa.sa_handler = on_sweep_signal;
@@ -159,7 +179,7 @@ int SweepCommand::execute() const {
         fmt::format("{} exists and is not a bijam sweep file; choose another output", output_));
   check_output(output_, OutputKind::Sweep, {grid_}, false);
   if (!quiet_)
-    opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+    opt.progress = progress_printer();
   opt.on_count = [](std::size_t done, std::size_t total) {
     tasks_done = done;
     tasks_total = total;

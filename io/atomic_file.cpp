@@ -3,6 +3,7 @@
 #include "packing/error.hpp"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -33,8 +34,28 @@ std::string directory_of(const std::string& path) {
 
 } // namespace
 
+std::string sibling_path(const std::string& path, const std::string& suffix, std::size_t reserve) {
+  const fs::path p(path);
+  const std::string name = p.filename().string();
+  // NAME_MAX is 255 on Linux file systems: without this a legal output name of
+  // 244-255 characters could not be written at all.
+  constexpr std::size_t name_max = 255;
+  if (name.size() + suffix.size() + reserve <= name_max)
+    return path + suffix;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : name) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return (p.parent_path() / fmt::format(".bijam-{:016x}{}", h, suffix)).string();
+}
+
+std::string temporary_prefix(const std::string& path) {
+  return sibling_path(path, ".tmp-", 10); // room for the PID
+}
+
 std::string temporary_path(const std::string& path) {
-  return fmt::format("{}.tmp-{}", path, static_cast<long>(::getpid()));
+  return fmt::format("{}{}", temporary_prefix(path), static_cast<long>(::getpid()));
 }
 
 void write_atomically(const std::string& path,

@@ -11,10 +11,17 @@
 // recognise and remove.
 namespace bijam {
 
-// path + ".tmp-<pid>": where a write to path is built. The pid keeps two processes
-// writing the same path (two resumed sweeps) from sharing a temporary; exposed so
-// that a signal handler can remove it when the process is killed mid-write.
+// path + ".tmp-<pid>" (see temporary_prefix for long names): where a write to path is built. The
+// pid keeps two processes writing the same path (two resumed sweeps) from sharing a temporary;
+// exposed so that a signal handler can remove it when the process is killed mid-write.
 std::string temporary_path(const std::string& path);
+// temporary_path without the pid: what every leftover temporary of path starts with.
+// For a name too long to take the suffix (NAME_MAX), a hidden hashed name beside it.
+std::string temporary_prefix(const std::string& path);
+// path + suffix, or (when that name, with `reserve` more characters, would pass
+// NAME_MAX) a hidden name beside path made of a hash of its name and the suffix.
+std::string sibling_path(const std::string& path, const std::string& suffix,
+                         std::size_t reserve = 0);
 
 // Calls build(temporary_path(path)) to create the file, syncs it, renames it onto
 // path and syncs the directory, so both the data and the new name survive a crash.

@@ -1,5 +1,7 @@
 #include "io/run_record.hpp"
 
+#include "backbone/isostaticity.hpp"
+
 #include "packing/error.hpp"
 #include "packing/version.hpp"
 
@@ -449,6 +451,12 @@ Summary run_summary(const RunResult& r) {
     field("P", "", &StateObservables::pressure);
     field("E", "", &StateObservables::energy_per_particle);
     field("rattlers", "", &StateObservables::rattler_fraction);
+    // Maxwell's count on the backbone: isostatic at jamming is 2 N' - 1 contacts.
+    const std::optional<Isostaticity> iso =
+        o ? std::optional<Isostaticity>(isostaticity(*state)) : std::nullopt;
+    put(fmt::format("backbone_disks{}", k), iso ? count(iso->disks) : SummaryValue());
+    put(fmt::format("backbone_contacts{}", k), iso ? count(iso->contacts) : SummaryValue());
+    put(fmt::format("isostatic_contacts{}", k), iso ? count(iso->isostatic) : SummaryValue());
   };
   at(1, r.state_j1, r.transitions.count >= 1);
   at(2, r.state_j2, r.transitions.count >= 2);

@@ -55,7 +55,8 @@ using Summary = std::vector<std::pair<std::string, SummaryValue>>;
 //   then for k = 1 (at phi_J1) and k = 2 (at phi_J2; null without a second transition):
 //   n_Lk, n_Sk (per-species backbone fractions), n_Lk_of_all, n_Sk_of_all (over N),
 //   alphak (mean overlap / d_L), Zk (mean Z over all disks), Zk_backbone, Pk (pressure),
-//   Ek (energy per disk), rattlersk (rattler fraction);
+//   Ek (energy per disk), rattlersk (rattler fraction), backbone_disksk (N'),
+//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (2 N' - 1);
 //   then wall_s, force_evaluations, minimisations, steps, warnings (joined by "; ").
 Summary run_summary(const RunResult& result);
 

@@ -1,5 +1,6 @@
 #include "sweeps/output_lock.hpp"
 
+#include "io/atomic_file.hpp"
 #include "packing/error.hpp"
 
 #include <cerrno>
@@ -15,7 +16,7 @@ namespace bijam {
 
 namespace fs = std::filesystem;
 
-OutputLock::OutputLock(const std::string& output) : path_(output + ".lock") {
+OutputLock::OutputLock(const std::string& output) : path_(sibling_path(output, ".lock")) {
   for (;;) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0)
@@ -60,7 +61,7 @@ OutputLock::~OutputLock() {
 std::size_t remove_stale_temporaries(const std::string& output) {
   const fs::path out(output);
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  const std::string prefix = out.filename().string() + ".tmp-";
+  const std::string prefix = fs::path(temporary_prefix(output)).filename().string();
   std::size_t removed = 0;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {

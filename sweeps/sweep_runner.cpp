@@ -22,7 +22,7 @@ namespace bijam {
 namespace fs = std::filesystem;
 
 std::string sweep_parts_dir(const std::string& output) {
-  return output + ".parts";
+  return sibling_path(output, ".parts");
 }
 
 namespace {
@@ -32,6 +32,16 @@ std::string part_path(const std::string& dir, std::size_t task) {
 }
 std::string failure_path(const std::string& dir, std::size_t task) {
   return fmt::format("{}/{}.failed", dir, run_group_name(task));
+}
+
+// phi_J of a finished packing, for the progress line.
+std::string jamming_note(const RunResult& r) {
+  if (r.transitions.count == 0)
+    return "never jammed";
+  std::string s = fmt::format("phi_J1 {:.5f}", r.transitions.phi_j1);
+  if (r.transitions.count >= 2 && r.transitions.phi_j2)
+    s += fmt::format(", phi_J2 {:.5f}", *r.transitions.phi_j2);
+  return s;
 }
 
 struct Finished {
@@ -211,8 +221,11 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
                         tasks.size(), failed_count(), progress_duration(elapsed),
                         progress_duration(elapsed / static_cast<double>(report.ran) *
                                           static_cast<double>(remaining)),
-                        error.empty() ? ""
-                                      : fmt::format(" (task {} failed: {})", task.index, error)));
+                        error.empty()
+                            ? fmt::format("; last: task {} (delta {}, {} {}, seed {}): {}",
+                                          task.index, task.delta, grid.composition_key,
+                                          task.composition, task.seed, jamming_note(*result))
+                            : fmt::format(" (task {} failed: {})", task.index, error)));
       } catch (...) {
         fatal = std::current_exception();
         return;

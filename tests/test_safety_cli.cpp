@@ -251,3 +251,23 @@ TEST_CASE("export and render take --task K for a run stored in a sweep file", "[
   CHECK(fs::exists(dir.path / "f.png"));
   refused("export a.xyz --task 0 -o b.xyz", dir, "not one");
 }
+
+TEST_CASE("output names up to the file system's 255 characters can be written", "[cli]") {
+  TempDir dir("longname"), capture("capture");
+  write(dir.path / "grid.toml", small_grid);
+  const std::string run_name = std::string(250, 'r') + ".h5";   // 253 characters
+  const std::string sweep_name = std::string(249, 's') + ".h5"; // 252 characters
+  const Outcome r = run_bijam("run " + quick + " --quiet -o " + run_name, dir.path, capture.path);
+  INFO(r.err);
+  CHECK(r.status == 0);
+  CHECK(fs::exists(dir.path / run_name));
+  const Outcome s = run_bijam("sweep grid.toml --quiet -o " + sweep_name, dir.path, capture.path);
+  INFO(s.err);
+  CHECK(s.status == 0);
+  CHECK(fs::exists(dir.path / sweep_name));
+  // Nothing else is left: no temporary, no lock, no parts folder.
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path))
+    entries += e.path().filename() != "grid.toml";
+  CHECK(entries == 2);
+}
