@@ -1,5 +1,6 @@
 #include "app/run_command.hpp"
 
+#include "app/interrupt_handler.hpp"
 #include "app/output_rule.hpp"
 #include "app/plain_numbers.hpp"
 #include "app/summary.hpp"
@@ -68,16 +69,7 @@ void guard_output(const std::string& output) {
   if (tmp.size() >= sizeof pending_temp)
     bad(fmt::format("the output path is too long ({} characters)", output.size()));
   std::memcpy(pending_temp, tmp.c_str(), tmp.size() + 1);
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM}) {
-    // A signal ignored at start (nohup, a background job of a script) stays ignored.
-    struct sigaction old {};
-    sigaction(sig, nullptr, &old);
-    if (old.sa_handler != SIG_IGN)
-      sigaction(sig, &sa, nullptr);
-  }
+  on_interrupt(on_signal);
 }
 
 void release_output() {

@@ -1,5 +1,6 @@
 #include "app/sweep_commands.hpp"
 
+#include "app/interrupt_handler.hpp"
 #include "app/output_rule.hpp"
 #include "app/run_command.hpp"
 #include "packing/error.hpp"
@@ -130,18 +131,6 @@ std::function<void(const std::string&)> progress_printer() {
   };
 }
 
-void report_interruptions() {
-  struct sigaction sa {};
-  sa.sa_handler = on_sweep_signal;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM}) {
-    struct sigaction old {};
-    sigaction(sig, nullptr, &old);
-    if (old.sa_handler != SIG_IGN)
-      sigaction(sig, &sa, nullptr);
-  }
-}
-
 } // namespace
 
 SweepCommand::SweepCommand(CLI::App& parent) {
@@ -184,7 +173,7 @@ int SweepCommand::execute() const {
     tasks_done = done;
     tasks_total = total;
   };
-  report_interruptions();
+  on_interrupt(on_sweep_signal);
   const SweepReport r = run_sweep(grid, opt, run_spec_from_arguments);
   std::cout << fmt::format("{}: {} packings ({} already done, {} run now, {} failed) in {:.1f} s\n",
                            output_, r.tasks, r.already_done, r.ran, r.failed, r.wall_seconds);

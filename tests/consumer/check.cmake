@@ -2,13 +2,7 @@
 # tests/consumer against it: find_package(bijam CONFIG REQUIRED) and bijam::bijam
 # must work for another project, without Catch2 or bijam's source tree.
 # Arguments: -DBUILD_DIR= (bijam's build) -DSOURCE_DIR= (bijam's source) -DWORK= (scratch)
-function(step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake_step.cmake)
 
 file(REMOVE_RECURSE ${WORK})
 step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/prefix)

@@ -4,13 +4,7 @@
 # multiply-adds (-ffp-contract=off), so the instruction set may change how fast the
 # arithmetic runs, not what it gives.
 # Arguments: -DSOURCE_DIR= -DDEFAULT_BIJAM= (the default build's bijam) -DWORK= (scratch)
-function(step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake_step.cmake)
 
 step("configuring the x86-64-v3 build" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK} -G Ninja
      -DCMAKE_BUILD_TYPE=Release -DBIJAM_ARCH=x86-64-v3 -DBIJAM_FP_CONTRACT=OFF
