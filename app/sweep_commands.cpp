@@ -120,7 +120,8 @@ std::function<void(const std::string&)> progress_printer() {
     return [](const std::string& line) { std::cerr << line << std::endl; };
   auto open = std::make_shared<bool>(false);
   return [open](const std::string& line) {
-    const bool per_packing = line.find(" done, ") != std::string::npos;
+    const bool per_packing = line.find(" done, ") != std::string::npos &&
+                             line.find("already done") == std::string::npos;
     if (per_packing) {
       std::cerr << "\r\033[K" << line << std::flush;
       *open = true;
