@@ -70,12 +70,20 @@ void DemSystem::reset(const std::vector<double>& pos, double box, const std::vec
 
 void DemSystem::refresh(double strain_rate) {
   std::visit([&](const auto& l) { compute_forces(l, vel_.data(), strain_rate); }, law_);
+  if (!std::isfinite(kinetic_energy()) || !std::isfinite(totals().potential))
+    check(phi());
+}
+
+double DemSystem::kinetic_energy() const {
   double ke = 0.0;
   for (std::size_t q = 0; q < vel_.size(); ++q)
     ke += mass_[q] * vel_[q] * vel_[q];
-  kinetic_ = 0.5 * ke;
-  if (!std::isfinite(kinetic_) || !std::isfinite(totals_.potential))
-    check(phi());
+  return 0.5 * ke;
+}
+
+DemForceTotals DemSystem::totals() const {
+  const ForceSummary s = pair_summary(scratch_);
+  return {s.energy, s.virial, s.max_overlap, s.contacts};
 }
 
 double DemSystem::worst_relative_overlap() const {
@@ -89,7 +97,7 @@ double DemSystem::worst_relative_overlap() const {
 }
 
 void DemSystem::check(double phi) const {
-  if (!std::isfinite(kinetic_) || !std::isfinite(totals_.potential))
+  if (!std::isfinite(kinetic_energy()) || !std::isfinite(totals().potential))
     throw DemInstability(stage_, phi,
                          fmt::format("dem: the integration went unstable (non-finite state) in "
                                      "stage {} at phi = {:.5f} after {} steps; use more steps per "

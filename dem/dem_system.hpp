@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -84,9 +85,11 @@ public:
   double drag() const { return drag_; }
   double time() const { return t_; }
   std::size_t steps() const { return steps_; }
-  double kinetic_energy() const { return kinetic_; }
+  // Kinetic energy and force totals are summed when asked for, not every step:
+  // their serial sums cost as much as a kick.
+  double kinetic_energy() const;
   double phi() const { return disk_area_ / (packing_.box * packing_.box); }
-  const DemForceTotals& totals() const { return totals_; }
+  DemForceTotals totals() const;
   std::array<double, 2> momentum() const;
   double pair_mass(unsigned pair_type) const { return m_eff_[pair_type]; }
   // Largest alpha / (smaller diameter of the pair) at the present positions.
@@ -130,9 +133,8 @@ private:
   double guard_ = 0.0;
   double disk_area_ = 0.0;
   double t_ = 0.0;
-  double kinetic_ = 0.0;
   std::size_t steps_ = 0;
-  DemForceTotals totals_;
+  std::size_t beyond_guard_ = 0; // overlaps of the last evaluation above guard * d_min
   std::string stage_ = "-";
 };
 
@@ -140,9 +142,9 @@ private:
 // gradient of the energy they descend), the dashpot a policy of the same loop.
 template <class Law>
 void DemSystem::compute_forces(const Law& law, const double* v, double strain_rate) {
-  const ForceSummary s =
-      pair_forces_into(packing_, list_, law, force_, scratch_, v, Dashpot{strain_rate, psi_, dt_});
-  totals_ = {s.energy, s.virial, s.max_overlap, s.contacts};
+  pair_terms_into(packing_, list_, law, scratch_, v, Dashpot{strain_rate, psi_, dt_});
+  const double limit = guard_ > 0.0 ? guard_ * d_min_ : std::numeric_limits<double>::infinity();
+  beyond_guard_ = scatter_pair_forces(list_, scratch_, force_, limit);
 }
 
 template <class Law, class Box, class After>
@@ -158,7 +160,6 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
   double* f = force_.data();
   double* vp = predicted_.data();
   const double* im = inv_mass_.data();
-  const double* m = mass_.data();
   std::size_t k = 0;
   while (k < max_steps) {
     ++k;
@@ -175,15 +176,16 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     packing_.box = l_new;
     list_.update(packing_);
     compute_forces(law, vp, box.strain_rate(t_new));
-    double ke = 0.0;
+    // Counting, not testing, keeps the loop free of exits (and SIMD); v * 0 is
+    // not 0 exactly when v is NaN or infinite.
+    std::size_t not_finite = 0;
     for (std::size_t q = 0; q < n2; ++q) {
       v[q] = c * (v[q] + h * f[q] * im[q]);
-      ke += m[q] * v[q] * v[q];
+      not_finite += v[q] * 0.0 == 0.0 ? 0 : 1;
     }
-    kinetic_ = 0.5 * ke;
     t_ = t_new;
     ++steps_;
-    if (!std::isfinite(kinetic_) || (guard_ > 0.0 && totals_.max_overlap > guard_ * d_min_))
+    if (not_finite > 0 || beyond_guard_ > 0)
       check(phi());
     if (after())
       break;

@@ -110,6 +110,60 @@ void pair_constants(const Packing& p, const NeighbourList& list, const Damping& 
 
 } // namespace detail
 
+// The first pass of pair_forces_into over the whole list, into scratch.
+template <class Law, class Damping = Undamped>
+void pair_terms_into(const Packing& p, const NeighbourList& list, const Law& law,
+                     PairScratch& scratch, const double* v = nullptr, const Damping& damping = {}) {
+  const std::vector<PairIndex>& pairs = list.pairs();
+  const std::size_t m = pairs.size();
+  scratch.fx.resize(m);
+  scratch.fy.resize(m);
+  scratch.energy.resize(m);
+  scratch.virial.resize(m);
+  scratch.overlap.resize(m);
+  detail::pair_constants(p, list, damping, scratch);
+  detail::pair_terms(m, pairs.data(), p.pos.data(), scratch.rsum.data(), scratch.reff.data(),
+                     scratch.pair_constant.data(), p.box, law, scratch.fx.data(), scratch.fy.data(),
+                     scratch.energy.data(), scratch.virial.data(), scratch.overlap.data(), v,
+                     damping);
+}
+
+// The totals of the last first pass, summed in list order.
+inline ForceSummary pair_summary(const PairScratch& scratch) {
+  ForceSummary s;
+  for (std::size_t k = 0; k < scratch.fx.size(); ++k) {
+    s.energy += scratch.energy[k];
+    s.virial += scratch.virial[k];
+    s.contacts += scratch.overlap[k] >= 0.0 ? 1 : 0;
+    s.max_overlap = scratch.overlap[k] > s.max_overlap ? scratch.overlap[k] : s.max_overlap;
+  }
+  return s;
+}
+
+// The second pass without the totals: adds the pair forces of the last first pass
+// into `force` (overwritten, 2N entries) and returns how many overlaps exceed
+// overlap_limit. Leaving the sums out removes their serial chains of dependent
+// additions, which bound a pass that also sums to about 4 cycles per pair.
+inline std::size_t scatter_pair_forces(const NeighbourList& list, const PairScratch& scratch,
+                                       std::vector<double>& force, double overlap_limit) {
+  std::fill(force.begin(), force.end(), 0.0);
+  const PairIndex* pairs = list.pairs().data();
+  const double* fx = scratch.fx.data();
+  const double* fy = scratch.fy.data();
+  const double* ov = scratch.overlap.data();
+  double* f = force.data();
+  std::size_t beyond = 0;
+  for (std::size_t k = 0; k < scratch.fx.size(); ++k) {
+    const std::uint32_t i = pairs[k].i, j = pairs[k].j;
+    f[2 * i] += fx[k];
+    f[2 * i + 1] += fy[k];
+    f[2 * j] -= fx[k];
+    f[2 * j + 1] -= fy[k];
+    beyond += ov[k] > overlap_limit ? 1 : 0;
+  }
+  return beyond;
+}
+
 // Pair forces of every pair of the list, in two passes. The first computes each
 // pair's force, energy and virial without branches or shared writes, so the
 // compiler turns it into SIMD code (8 pairs at a time with AVX-512); the second
@@ -123,24 +177,14 @@ ForceSummary pair_forces_into(const Packing& p, const NeighbourList& list, const
                               std::vector<double>& force, PairScratch& scratch,
                               const double* v = nullptr, const Damping& damping = {}) {
   force.assign(2 * p.size(), 0.0);
+  pair_terms_into(p, list, law, scratch, v, damping);
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
-  scratch.fx.resize(m);
-  scratch.fy.resize(m);
-  scratch.energy.resize(m);
-  scratch.virial.resize(m);
-  scratch.overlap.resize(m);
   const double* fx = scratch.fx.data();
   const double* fy = scratch.fy.data();
   const double* en = scratch.energy.data();
   const double* vi = scratch.virial.data();
   const double* ov = scratch.overlap.data();
-  detail::pair_constants(p, list, damping, scratch);
-  detail::pair_terms(m, pairs.data(), p.pos.data(), scratch.rsum.data(), scratch.reff.data(),
-                     scratch.pair_constant.data(), p.box, law, scratch.fx.data(), scratch.fy.data(),
-                     scratch.energy.data(), scratch.virial.data(), scratch.overlap.data(), v,
-                     damping);
-
   ForceSummary s;
   double* f = force.data();
   for (std::size_t k = 0; k < m; ++k) {
