@@ -54,6 +54,19 @@ int DiagramCommand::execute() const {
     in.axis = infer_axis(in.points);
   }
   {
+    // The stored runs, re-analysed under every definition for the sensitivity table.
+    std::vector<RunResult> runs;
+    try {
+      for (const TableRow& row : c.rows)
+        if (row.status != "failed")
+          runs.push_back(read_sweep_run(input_, row.task));
+    } catch (const InputError&) {
+      runs.clear(); // a sweep written with --no-traces keeps only its table
+    }
+    if (!runs.empty())
+      in.sensitivity = definition_sensitivity(runs, in.axis);
+  }
+  {
     const hdf5::File f = hdf5::File::open(input_);
     if (f.has_attribute("version"))
       in.sweep_version = f.get_string("version");

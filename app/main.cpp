@@ -1,8 +1,10 @@
 #include "app/compare_command.hpp"
 #include "app/converge_command.hpp"
 #include "app/diagram_command.hpp"
+#include "app/equivalence_command.hpp"
 #include "app/export_command.hpp"
 #include "app/plain_numbers.hpp"
+#include "app/reanalyse_command.hpp"
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "app/scaling_command.hpp"
@@ -56,6 +58,8 @@ int main(int argc, char** argv) {
   bijam::app::ScalingCommand scaling(app);
   bijam::app::CompareCommand compare(app);
   bijam::app::require_plain_numbers(app);
+  bijam::app::ReanalyseCommand reanalyse(app);
+  bijam::app::EquivalenceCommand equivalence(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';
@@ -108,6 +112,10 @@ int main(int argc, char** argv) {
       return scaling.execute();
     if (compare.command()->parsed())
       return compare.execute();
+    if (reanalyse.command()->parsed())
+      return reanalyse.execute();
+    if (equivalence.command()->parsed())
+      return equivalence.execute();
     return fail(2, "no command given; commands are: " + commands);
   } catch (const bijam::InputError& e) {
     return fail(2, e.what());

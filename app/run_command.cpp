@@ -158,8 +158,8 @@ RunOptions::RunOptions(CLI::App& cmd) {
       ->capture_default_str()
       ->group(analysis);
   cmd.add_option("--ns-fraction", ns_fraction_,
-                 "the n_S that --ns-threshold applies to: all (N_S^c / N, the paper's) or "
-                 "species (N_S^c / N_S)")
+                 "the n_S that --ns-threshold applies to: species (N_S^c / N_S) or all "
+                 "(N_S^c / N, as the paper's SM writes it)")
       ->capture_default_str()
       ->group(analysis);
   cmd.add_option("--contact-floor", rq.network.contact_energy_floor,
@@ -177,6 +177,17 @@ RunOptions::RunOptions(CLI::App& cmd) {
   cmd.add_option("--min-rise", rq.locator.min_rise,
                  "n_S (as --ns-fraction) must rise this much from phi_J1 to phi_J2 for a second "
                  "transition, in [0, 1]")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--min-nl", rq.locator.min_nl,
+                 "rigid only when at least this fraction of the large disks is in the "
+                 "backbone (the midpoint of the n_L jump; small disks without large ones), "
+                 "in [0, 1]")
+      ->capture_default_str()
+      ->group(analysis);
+  cmd.add_option("--ns1-window", rq.locator.ns1_window,
+                 "n_S at phi_J1 (for the second-transition rule) is the median over [phi_J1, "
+                 "phi_J1 + this], in [0, 0.05]")
       ->capture_default_str()
       ->group(analysis);
   persistence_opt_ =
@@ -398,6 +409,10 @@ RunSpec RunOptions::spec() const {
     bad(fmt::format("--min-gap = {} must be at least 0", rq.locator.min_gap));
   if (!(rq.locator.min_rise >= 0.0 && rq.locator.min_rise <= 1.0))
     bad(fmt::format("--min-rise = {} must lie in [0, 1]", rq.locator.min_rise));
+  if (!(rq.locator.min_nl >= 0.0 && rq.locator.min_nl <= 1.0))
+    bad(fmt::format("--min-nl = {} must lie in [0, 1]", rq.locator.min_nl));
+  if (!(rq.locator.ns1_window >= 0.0 && rq.locator.ns1_window <= 0.05))
+    bad(fmt::format("--ns1-window = {} must lie in [0, 0.05]", rq.locator.ns1_window));
   if (persistence_opt_->count() > 0 && (persistence_ < 1 || persistence_ > 1'000'000))
     bad(fmt::format("--persistence = {} must lie in [1, 1000000]", persistence_));
 

@@ -11,6 +11,7 @@ namespace {
 
 void classify(ContactNetwork& net, std::size_t n, BackboneRule rule) {
   net.cls.assign(n, ParticleClass::Rattler);
+  net.rule = rule;
   if (rule == BackboneRule::Pruned) {
     net.in_backbone = prune_below(net.i, net.j, n, 3);
     for (std::size_t k = 0; k < n; ++k)

@@ -44,6 +44,7 @@ struct ContactNetwork {
   // layer), so cls == Backbone exactly when in_backbone under either rule.
   std::vector<ParticleClass> cls;
   std::vector<bool> in_backbone; // per-disk backbone membership under the rule
+  BackboneRule rule = BackboneRule::Pruned;
 };
 
 ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,

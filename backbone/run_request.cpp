@@ -21,6 +21,10 @@ void record_request_parameters(Parameters& p, const RunRequest& r) {
   p.set("ns_normalisation", std::string(ns_normalisation_names.name(r.locator.ns_of_all)));
   p.set("j2_min_gap", r.locator.min_gap);
   p.set("j2_min_rise", r.locator.min_rise);
+  p.set("ns1_window", r.locator.ns1_window);
+  p.set("min_nl", r.locator.min_nl);
+  p.set("rigidity",
+        std::string("rigid cluster non-empty under backbone_rule and the mechanical signal"));
   p.set("persistence", static_cast<std::int64_t>(r.locator.persistence));
 }
 

@@ -46,6 +46,26 @@ StateObservables network_observables(const Packing& p, const ContactNetwork& net
   s.n_small_of_all = ratio(static_cast<double>(small_in), n);
   s.rattler_fraction = ratio(static_cast<double>(rattlers), n);
 
+  // Both rules' fractions, whichever rule built net: the k-core pruning is linear
+  // in the contacts, a small cost beside the force pass that found them.
+  const std::vector<bool> pruned =
+      net.rule == BackboneRule::Pruned ? net.in_backbone : prune_below(net.i, net.j, n, 3);
+  std::size_t pruned_large = 0, pruned_small = 0, z4_large = 0, z4_small = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool is_small = p.species[k] == Species::Small;
+    const bool z4 = net.z[k] >= 4;
+    (is_small ? pruned_small : pruned_large) += pruned[k];
+    (is_small ? z4_small : z4_large) += z4;
+  }
+  s.pruned_n_large = ratio(static_cast<double>(pruned_large), large);
+  s.pruned_n_small = ratio(static_cast<double>(pruned_small), small);
+  s.pruned_n_large_of_all = ratio(static_cast<double>(pruned_large), n);
+  s.pruned_n_small_of_all = ratio(static_cast<double>(pruned_small), n);
+  s.z4_n_large = ratio(static_cast<double>(z4_large), large);
+  s.z4_n_small = ratio(static_cast<double>(z4_small), small);
+  s.z4_n_large_of_all = ratio(static_cast<double>(z4_large), n);
+  s.z4_n_small_of_all = ratio(static_cast<double>(z4_small), n);
+
   // Contacts from the backbone to a disk outside it do not hold the backbone
   // up, so its coordination counts only contacts with both ends inside.
   std::size_t internal = 0;
@@ -79,6 +99,12 @@ ForceSummary network_totals(const Packing& p, const ContactNetwork& net, const L
 }
 
 } // namespace
+
+BackboneFractions backbone_fractions(const StateObservables& s, BackboneRule rule) {
+  if (rule == BackboneRule::Pruned)
+    return {s.pruned_n_large, s.pruned_n_small, s.pruned_n_large_of_all, s.pruned_n_small_of_all};
+  return {s.z4_n_large, s.z4_n_small, s.z4_n_large_of_all, s.z4_n_small_of_all};
+}
 
 StateObservables observe_network(const Packing& p, const ContactNetwork& net, const ContactLaw& law,
                                  double kinetic_energy) {

@@ -25,9 +25,26 @@ struct StateObservables {
   double mean_overlap = 0.0;     // sum alpha / (d_L N_c) over the network's contacts
   double max_overlap = 0.0;      // over the network's contacts
   double rattler_fraction = 0.0; // disks of class Rattler / N
-  std::size_t contacts = 0;      // N_c, contacts above the floor
-  bool converged = true;         // the minimiser (or integrator) reached its criterion
+  // The same fractions under each backbone rule, whichever rule the fields above
+  // follow, so a trace can be re-analysed under the other rule without
+  // re-simulating: pruned (the rigid cluster, k = 3 core) and z4 (Z >= 4, the
+  // paper's class); per species and over all N.
+  double pruned_n_large = 0.0, pruned_n_small = 0.0;
+  double pruned_n_large_of_all = 0.0, pruned_n_small_of_all = 0.0;
+  double z4_n_large = 0.0, z4_n_small = 0.0;
+  double z4_n_large_of_all = 0.0, z4_n_small_of_all = 0.0;
+  std::size_t contacts = 0; // N_c, contacts above the floor
+  bool converged = true;    // the minimiser (or integrator) reached its criterion
 };
+
+// The backbone fractions of one state under one rule.
+struct BackboneFractions {
+  double n_large = 0.0;        // N_L^c / N_L
+  double n_small = 0.0;        // N_S^c / N_S
+  double n_large_of_all = 0.0; // N_L^c / N
+  double n_small_of_all = 0.0; // N_S^c / N
+};
+BackboneFractions backbone_fractions(const StateObservables& s, BackboneRule rule);
 
 // Pressure and energy from every overlapping pair, the network observables from
 // the contacts above opt.contact_energy_floor; kinetic_energy is the total.

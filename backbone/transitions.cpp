@@ -7,7 +7,7 @@
 
 namespace bijam {
 
-bool is_rigid(const StateObservables& s, const LocatorOptions& opt) {
+bool is_mechanically_rigid(const StateObservables& s, const LocatorOptions& opt) {
   // Comparisons written so that a NaN observable reads as not rigid.
   switch (opt.criterion) {
   case RigidityCriterion::Energy:
@@ -18,8 +18,20 @@ bool is_rigid(const StateObservables& s, const LocatorOptions& opt) {
   return false;
 }
 
+bool is_rigid(const StateObservables& s, const LocatorOptions& opt) {
+  // A backbone without large disks (a mixture without any) is judged by its small
+  // ones; a backbone is never empty, whatever min_nl is.
+  const double fraction = s.n_large_of_all > 0.0 ? s.n_large : s.n_small;
+  return fraction > 0.0 && fraction >= opt.min_nl && is_mechanically_rigid(s, opt);
+}
+
 double small_fraction_for_threshold(const StateObservables& s, const LocatorOptions& opt) {
   return opt.ns_of_all ? s.n_small_of_all : s.n_small;
+}
+
+bool small_disks_joined(const StateObservables& s, const LocatorOptions& opt) {
+  // NaN reads as "not reached", so a broken sample cannot make the small disks join.
+  return small_fraction_for_threshold(s, opt) >= opt.ns_threshold;
 }
 
 namespace {
@@ -72,10 +84,22 @@ Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt) {
   t.index_j1 = j1;
   t.phi_j1 = states[j1].phi;
 
-  // NaN reads as "not reached", so a broken sample cannot make the small disks join.
-  const auto ns_reached = [&](std::size_t k) {
-    return small_fraction_for_threshold(states[k], opt) >= opt.ns_threshold;
-  };
+  // n_S at phi_J1: the median over the window above it.
+  {
+    std::vector<double> window;
+    for (std::size_t k : order) {
+      const double phi = states[k].phi;
+      if (phi >= t.phi_j1 && phi <= t.phi_j1 + opt.ns1_window)
+        window.push_back(small_fraction_for_threshold(states[k], opt));
+    }
+    t.ns_j1_states = window.size();
+    std::sort(window.begin(), window.end(),
+              [](double a, double b) { return a < b || (std::isnan(b) && !std::isnan(a)); });
+    const std::size_t m = window.size();
+    t.ns_j1 = m % 2 == 1 ? window[m / 2] : 0.5 * (window[m / 2 - 1] + window[m / 2]);
+  }
+
+  const auto ns_reached = [&](std::size_t k) { return small_disks_joined(states[k], opt); };
   const std::size_t end_ns = first_persistent_failure(order, persistence, ns_reached);
   // n_S below n_S* at the top of the branch (always so without small disks), or
   // never falling below it: either way there is no separate joining of the small disks.
@@ -84,7 +108,7 @@ Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt) {
   const std::size_t j2 = order[end_ns - 1];
   const double phi_j2 = states[j2].phi;
   // A second transition needs positive evidence at phi_J1, so NaN there rules it out.
-  const double ns_j1 = small_fraction_for_threshold(states[j1], opt);
+  const double ns_j1 = t.ns_j1;
   const bool small_out_at_j1 = ns_j1 < opt.ns_threshold;
   const bool enough_joined = small_fraction_for_threshold(states[j2], opt) - ns_j1 >= opt.min_rise;
   if (small_out_at_j1 && enough_joined && phi_j2 >= t.phi_j1 + opt.min_gap) {

@@ -4,6 +4,7 @@
 #include "packing/name_table.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 
 namespace bijam {
@@ -17,14 +18,27 @@ enum class RigidityCriterion {
 inline constexpr NameTable<bool, 2> ns_normalisation_names{{{{false, "species"}, {true, "all"}}}};
 
 struct LocatorOptions {
+  // A state is rigid when its backbone (the fields n_large, n_small, which follow
+  // the network's rule) is a macroscopic cluster, the n_L jump of the paper (SM
+  // Sec. II), and the mechanical signal confirms it.
   RigidityCriterion criterion = RigidityCriterion::Energy;
+  // The backbone must hold at least this fraction of the large disks (of the small
+  // ones when it holds no large disk, as without large disks): the midpoint of the
+  // n_L jump. In a minimised trace n_L jumps from 0 to 0.90-1.00 at phi_J1 (84 FIRE
+  // runs of the equivalence grid), so this changes nothing there; a DEM cluster
+  // erodes over 1e-3 to 3e-3 in phi instead (paper damping, delta = 0.9, X_S =
+  // 0.05: n_L 0.65 -> 0), leaving a few disks (a small disk in the void of three
+  // touching large ones is already a 3-core) in the colliding gas below.
+  double min_nl = 0.5;
   double energy_threshold = 1e-16; // per particle, reduced units
   double pressure_threshold = 1e-6;
   double ns_threshold = 0.6; // n_S*
-  // Which n_S the threshold is compared with: the paper defines n_S = N_S^c / N
-  // for this criterion (Supplemental Sec. II), so that is the default; the
-  // per-species N_S^c / N_S is the alternative.
-  bool ns_of_all = true; // named by ns_normalisation_names
+  // Which n_S the threshold is compared with: per species, N_S^c / N_S, by
+  // default. The paper's SM Sec. II writes N_S^c / N, but its own statements need
+  // the per-species fraction: n_L1 >= 90 % together with n_S1 >= 70 % at delta >=
+  // 0.6 (over N the two cannot sum above 1), and a second transition of the 50:50
+  // mixture by number (N_S^c / N <= f_n = 0.5 < n_S* = 0.6). README, "Definitions".
+  bool ns_of_all = false; // named by ns_normalisation_names
   // phi_J2 must lie at least this far above phi_J1 to count as a second transition.
   // "Clearly above": five times the seed-to-seed spread of phi_J1 at N = 1000, so
   // the gradual rise of n_S through n_S* just above a single transition is not
@@ -36,6 +50,12 @@ struct LocatorOptions {
   // mixture whose n_S at phi_J1 sits just under n_S* (delta = 0.5, X_S = 0.3:
   // 0.57 of all disks) would report a second transition for a rise of 0.03.
   double min_rise = 0.1;
+  // n_S at phi_J1, as the second-transition rule uses it, is the median over the
+  // states in [phi_J1, phi_J1 + ns1_window]: a DEM cluster erodes over its last
+  // ~1e-3 in phi before it dissolves, and the n_S of one eroding sample is noise.
+  // In a minimised trace the window holds the bisection states above phi_J1, all
+  // the same contact network within the bracket.
+  double ns1_window = 1e-3;
   // A branch counts as unjammed only after this many consecutive unjammed states,
   // so one noisy sample does not end it (1 is exact for minimised traces).
   std::size_t persistence = 1;
@@ -47,11 +67,20 @@ struct Transitions {
   std::optional<double> phi_j2;
   std::size_t index_j1 = 0; // into the trace's states
   std::optional<std::size_t> index_j2;
+  // n_S at phi_J1 as the rule compares it (median over ns1_window) and how many
+  // states it was taken over; NaN and 0 without a first transition.
+  double ns_j1 = std::numeric_limits<double>::quiet_NaN();
+  std::size_t ns_j1_states = 0;
 };
 
+// The mechanical signal alone: energy or pressure above its threshold.
+bool is_mechanically_rigid(const StateObservables& s, const LocatorOptions& opt);
+// A backbone of at least min_nl of all disks, confirmed by the mechanical signal.
 bool is_rigid(const StateObservables& s, const LocatorOptions& opt);
-// The n_S that opt.ns_threshold applies to.
+// The n_S that opt.ns_threshold applies to (opt.ns_of_all).
 double small_fraction_for_threshold(const StateObservables& s, const LocatorOptions& opt);
+// n_S at or above n_S*: the other flag the locator reads from each state.
+bool small_disks_joined(const StateObservables& s, const LocatorOptions& opt);
 
 // Locates phi_J1 and phi_J2 on a trace (any order of states; read from high phi
 // down, as along a decompression): phi_J1 is the lowest phi of the rigid stretch

@@ -154,6 +154,8 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
 
   s += "## Findings\n\n";
   s += "### Emerging point of the second transition\n\n" + emerging_text(a) + "\n";
+  if (!in.sensitivity.empty())
+    s += definition_sensitivity_markdown(in.sensitivity);
 
   s += "### Minima and maximum of phi_J1\n\n";
   s += fmt::format("On the {} interpolant of the grid averages, sampled on a {} x {} lattice "

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "compare/definition_sensitivity.hpp"
 #include "compare/diagram_features.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/table_average.hpp"
@@ -21,6 +22,8 @@ struct DiagramInput {
   std::vector<PointAverage> points;
   // What the runs' n_L and n_S count: the grid's [options] backbone rule.
   std::string backbone = "rigid cluster (pruned backbone)";
+  // The second-transition region under each definition (empty: the sweep stores no runs).
+  std::vector<DefinitionOutcome> sensitivity;
 };
 
 struct DiagramOptions {

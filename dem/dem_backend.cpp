@@ -9,6 +9,7 @@
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -24,10 +25,11 @@ bool finite_in(double x, double lo, double hi) {
 
 // One branch (stage III or IV) as it is sampled, keeping the positions of the
 // samples a transition can sit on. The locator puts phi_J1 (phi_J2) on the last
-// sample before the rigidity (the n_S criterion) first fails for good, read down
-// the branch, so every such sample is one whose successor differs from it in one
-// of those flags, or the last one; keeping exactly those (and their successors)
-// lets the full states be captured afterwards without storing every sample.
+// sample before its rigidity (small-disks-joined) flag first fails for good, read
+// down the branch, so every such sample is one whose successor differs from it in
+// one of those flags, or the last one; keeping exactly those (and their
+// successors) lets the full states be captured afterwards without storing every
+// sample. The flags are the locator's own functions, so the two cannot disagree.
 class BranchRecorder {
 public:
   BranchRecorder(std::string branch, const LocatorOptions& loc, bool keep)
@@ -47,8 +49,7 @@ public:
     trace.states.push_back(s);
     if (!keep_)
       return;
-    const std::array<bool, 3> flags{is_rigid(s, loc_), s.n_small >= loc_.ns_threshold,
-                                    s.n_small_of_all >= loc_.ns_threshold};
+    const std::array<bool, 2> flags{is_rigid(s, loc_), small_disks_joined(s, loc_)};
     if (index == 0 || flags != prev_flags_) {
       if (index > 0)
         keep(prev_);
@@ -83,7 +84,7 @@ private:
 
   LocatorOptions loc_;
   bool keep_;
-  std::array<bool, 3> prev_flags_{};
+  std::array<bool, 2> prev_flags_{};
   Snapshot prev_{};
   std::vector<Snapshot> kept_;
 };
@@ -341,22 +342,31 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     list.build(p);
     return capture_state(p, list, law, request.network, snap->kinetic);
   };
-  // Below phi_J1 the disks still collide, and the elastic pressure of those
-  // collisions grows with the kinetic energy the run leaves in them (faster rates,
-  // weaker damping). Where it reaches the threshold, phi_J1 marks where the gas
-  // stops looking rigid rather than where the packing unjams: say so. The window
-  // starts 0.002 below phi_J1, clear of the decay of the last contacts.
+  // Below phi_J1 the disks still collide, and those collisions carry an elastic
+  // pressure of their own, which grows with the kinetic energy the run leaves in
+  // them (faster rates, weaker damping). phi_J1 is read where the rigid cluster
+  // dissolves, so this gas does not move it; but the pressure only confirms the
+  // cluster where it stands clear of the gas. The gas level is the median
+  // pressure over [phi_J1 - 0.012, phi_J1 - 0.002], clear of the decay of the
+  // last contacts; it is recorded, and a warning says when the pressure at phi_J1
+  // is within a factor 3 of it.
   double gas_pressure = 0.0;
   if (out.transitions.count > 0) {
+    std::vector<double> gas;
     for (const StateObservables& st : decompression.trace.states)
       if (st.phi <= out.transitions.phi_j1 - 0.002 && st.phi >= out.transitions.phi_j1 - 0.012)
-        gas_pressure = std::max(gas_pressure, st.pressure);
-    if (gas_pressure > loc.pressure_threshold / 3.0)
+        gas.push_back(st.pressure);
+    if (!gas.empty()) {
+      std::nth_element(gas.begin(), gas.begin() + gas.size() / 2, gas.end());
+      gas_pressure = gas[gas.size() / 2];
+    }
+    const double p_j1 = decompression.trace.states[out.transitions.index_j1].pressure;
+    if (!(p_j1 > 3.0 * gas_pressure))
       out.warnings.push_back(fmt::format(
-          "the unjammed states just below phi_J1 reach a pressure of {:.3g}, within a factor 3 "
-          "of the rigidity threshold {:.3g}: phi_J1 may mark the colliding gas, not the "
-          "unjamming; use a lower rate or a higher pressure threshold",
-          gas_pressure, loc.pressure_threshold));
+          "the pressure at phi_J1 ({:.3g}) is within a factor 3 of the colliding gas just "
+          "below it ({:.3g}): the mechanical signal does not confirm the rigid cluster; use a "
+          "lower rate or the overdamped regime",
+          p_j1, gas_pressure));
   }
   if (out.transitions.count > 0)
     out.state_j1 = capture(out.transitions.index_j1);

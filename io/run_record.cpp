@@ -11,6 +11,8 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
+#include <iterator>
+#include <limits>
 #include <unistd.h>
 
 namespace bijam {
@@ -40,7 +42,18 @@ constexpr DoubleField double_fields[] = {
     {"mean_overlap", &StateObservables::mean_overlap},
     {"max_overlap", &StateObservables::max_overlap},
     {"rattler_fraction", &StateObservables::rattler_fraction},
+    {"pruned_n_large", &StateObservables::pruned_n_large},
+    {"pruned_n_small", &StateObservables::pruned_n_small},
+    {"pruned_n_large_of_all", &StateObservables::pruned_n_large_of_all},
+    {"pruned_n_small_of_all", &StateObservables::pruned_n_small_of_all},
+    {"z4_n_large", &StateObservables::z4_n_large},
+    {"z4_n_small", &StateObservables::z4_n_small},
+    {"z4_n_large_of_all", &StateObservables::z4_n_large_of_all},
+    {"z4_n_small_of_all", &StateObservables::z4_n_small_of_all},
 };
+// The first fields every schema has; schema 1 files lack the per-rule ones after
+// them, which then read as NaN (unknown, so no rule can act on them).
+constexpr std::size_t schema1_fields = 13;
 constexpr const char* contacts_field = "contacts";
 constexpr const char* converged_field = "converged";
 
@@ -135,7 +148,13 @@ Trace read_trace(const Group& traces, const std::string& branch) {
           fmt::format("column {} of {} has {} rows, the others {}", name, g.path(), len, n));
     }
   };
-  for (const DoubleField& f : double_fields) {
+  for (std::size_t field = 0; field < std::size(double_fields); ++field) {
+    const DoubleField& f = double_fields[field];
+    if (field >= schema1_fields && !g.has(f.name)) {
+      for (StateObservables& st : t.states)
+        st.*f.member = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
     const std::vector<double> column = g.read_doubles(f.name);
     check_length(column.size(), f.name);
     for (std::size_t k = 0; k < n; ++k)
@@ -161,8 +180,12 @@ void write_observables(Group& g, const StateObservables& s) {
 
 StateObservables read_observables(const Group& g) {
   StateObservables s;
-  for (const DoubleField& f : double_fields)
-    s.*f.member = g.get_double(f.name);
+  for (std::size_t field = 0; field < std::size(double_fields); ++field) {
+    const DoubleField& f = double_fields[field];
+    s.*f.member = field >= schema1_fields && !g.has_attribute(f.name)
+                      ? std::numeric_limits<double>::quiet_NaN()
+                      : g.get_double(f.name);
+  }
   s.contacts = as_size(g.get_int64(contacts_field), "a contact count");
   s.converged = g.get_bool(converged_field);
   return s;
@@ -305,6 +328,8 @@ void write_run(Group& root, const RunResult& r) {
       t.set_double("phi_J2", *r.transitions.phi_j2);
     if (r.transitions.index_j2)
       t.set_int64("index_J2", as_int64(*r.transitions.index_j2));
+    t.set_double("n_S1_window", r.transitions.ns_j1);
+    t.set_int64("n_S1_window_states", as_int64(r.transitions.ns_j1_states));
   }
   {
     Group s = root.create_group("result");
@@ -366,6 +391,10 @@ RunResult read_run(const Group& root) {
       r.transitions.phi_j2 = t.get_double("phi_J2");
     if (t.has_attribute("index_J2"))
       r.transitions.index_j2 = as_size(t.get_int64("index_J2"), "index_J2");
+    if (t.has_attribute("n_S1_window")) {
+      r.transitions.ns_j1 = t.get_double("n_S1_window");
+      r.transitions.ns_j1_states = as_size(t.get_int64("n_S1_window_states"), "n_S1_window_states");
+    }
   }
   {
     const Group traces = root.open_group("traces");
@@ -402,7 +431,7 @@ RunResult read_run_file(const std::string& path) {
         f.attribute_kind("schema_version") != hdf5::AttributeKind::Int64)
       throw InputError(fmt::format("{} is not a bijam result file (no schema version)", path));
     const std::int64_t schema = f.get_int64("schema_version");
-    if (schema != result_schema)
+    if (schema < oldest_readable_schema || schema > result_schema)
       throw InputError(fmt::format("{}: schema {} not supported (this bijam {} reads schema {})",
                                    path, schema, bijam::version, result_schema));
     return read_run(f);
@@ -436,8 +465,14 @@ Summary run_summary(const RunResult& r) {
   put("phi_J1", r.transitions.count >= 1 ? number(r.transitions.phi_j1) : SummaryValue());
   put("phi_J2", r.transitions.count >= 2 && r.transitions.phi_j2 ? number(*r.transitions.phi_j2)
                                                                  : SummaryValue());
-  auto at = [&](int k, const std::optional<FullState>& state, bool present) {
+  // A re-analysed run may locate a transition on a state it holds only as a trace
+  // point: its observables then come from the trace.
+  const Trace* branch = r.trace("decompression");
+  auto at = [&](int k, const std::optional<FullState>& state, bool present,
+                std::optional<std::size_t> index) {
     const StateObservables* o = present && state ? &state->observables : nullptr;
+    if (present && !o && branch && index && *index < branch->states.size())
+      o = &branch->states[*index];
     auto field = [&](const char* stem, const char* suffix, double StateObservables::*m) {
       put(fmt::format("{}{}{}", stem, k, suffix), o ? number(o->*m) : SummaryValue());
     };
@@ -458,8 +493,9 @@ Summary run_summary(const RunResult& r) {
     put(fmt::format("backbone_contacts{}", k), iso ? count(iso->contacts) : SummaryValue());
     put(fmt::format("isostatic_contacts{}", k), iso ? count(iso->isostatic) : SummaryValue());
   };
-  at(1, r.state_j1, r.transitions.count >= 1);
-  at(2, r.state_j2, r.transitions.count >= 2);
+  at(1, r.state_j1, r.transitions.count >= 1, r.transitions.index_j1);
+  put("n_S1_window", r.transitions.count >= 1 ? number(r.transitions.ns_j1) : SummaryValue());
+  at(2, r.state_j2, r.transitions.count >= 2, r.transitions.index_j2);
   put("wall_s", number(r.wall_seconds));
   put("force_evaluations", count(r.force_evaluations));
   put("minimisations", count(r.minimisations));

@@ -17,7 +17,8 @@ namespace bijam {
 //                     N, N_L, N_S, converged, wall_seconds, force_evaluations,
 //                     minimisations, steps
 //   /parameters       one attribute per Parameters entry, in order, with its own type
-//   /transitions      count, phi_J1, index_J1, has_phi_J2 (+ phi_J2, index_J2 if present)
+//   /transitions      count, phi_J1, index_J1, has_phi_J2 (+ phi_J2, index_J2 if present),
+//                     n_S1_window, n_S1_window_states (the n_S the J2 rule compared)
 //   /result           the flat summary (run_summary below) as attributes, null ones left
 //                     out: what a reader wants first; derived, never read back
 //   /traces/<branch>  one group per trace in order, one column dataset per
@@ -27,7 +28,11 @@ namespace bijam {
 //                     2 backbone); attributes box and every StateObservables field
 //   /warnings         1-D string dataset
 inline constexpr const char* result_program = "bijam";
-inline constexpr std::int64_t result_schema = 1;
+// Schema 2 added the per-rule backbone fractions to traces and states and n_S1_window
+// to /transitions; schema 1 files are read with those as NaN (so a re-analysis under
+// a rule they lack says it cannot, instead of inventing fractions).
+inline constexpr std::int64_t result_schema = 2;
+inline constexpr std::int64_t oldest_readable_schema = 1;
 
 void write_run(hdf5::Group& root, const RunResult& result);
 // build_compiler, build_flags, build_arch (-march), build_instruction_set: how the
@@ -56,7 +61,8 @@ using Summary = std::vector<std::pair<std::string, SummaryValue>>;
 //   n_Lk, n_Sk (per-species backbone fractions), n_Lk_of_all, n_Sk_of_all (over N),
 //   alphak (mean overlap / d_L), Zk (mean Z over all disks), Zk_backbone, Pk (pressure),
 //   Ek (energy per disk), rattlersk (rattler fraction), backbone_disksk (N'),
-//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (2 N' - 1);
+//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (2 N' - 1); after the k = 1 block
+//   n_S1_window (n_S at phi_J1 as the second-transition rule read it);
 //   then wall_s, force_evaluations, minimisations, steps, warnings (joined by "; ").
 Summary run_summary(const RunResult& result);
 

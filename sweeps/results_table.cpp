@@ -38,6 +38,7 @@ std::vector<Column> make_columns() {
           {"dn_S", K::Double},
           {"n_S1_of_all", K::Double},
           {"n_S2_of_all", K::Double},
+          {"n_S1_window", K::Double},
           {"alpha1", K::Double},
           {"alpha2", K::Double},
           {"Z1", K::Double},

@@ -27,8 +27,7 @@ RunResult read_source(const std::string& source) {
 } // namespace
 
 void write_sweep_file(const std::string& path, const SweepHeader& header,
-                      const std::vector<TableRow>& rows,
-                      const std::vector<std::string>& run_sources) {
+                      const std::vector<TableRow>& rows, const SweepRunSource& run_of_row) {
   write_hdf5_atomically(path, [&](hdf5::File& f) {
     f.set_string("program", result_program);
     f.set_string("kind", sweep_kind);
@@ -44,16 +43,30 @@ void write_sweep_file(const std::string& path, const SweepHeader& header,
     f.set_int64("rows", static_cast<std::int64_t>(rows.size()));
     hdf5::Group table = f.create_group("table");
     write_table(table, rows);
-    if (!run_sources.empty()) {
-      hdf5::Group runs = f.create_group("runs");
-      for (std::size_t k = 0; k < rows.size() && k < run_sources.size(); ++k) {
-        if (run_sources[k].empty())
-          continue;
-        hdf5::Group g = runs.create_group(run_group_name(rows[k].task));
-        write_run(g, read_source(run_sources[k]));
-      }
+    if (!run_of_row)
+      return;
+    hdf5::Group runs = f.create_group("runs");
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const std::optional<RunResult> run = run_of_row(k);
+      if (!run)
+        continue;
+      hdf5::Group g = runs.create_group(run_group_name(rows[k].task));
+      write_run(g, *run);
     }
   });
+}
+
+void write_sweep_file(const std::string& path, const SweepHeader& header,
+                      const std::vector<TableRow>& rows,
+                      const std::vector<std::string>& run_sources) {
+  SweepRunSource source;
+  if (!run_sources.empty())
+    source = [&](std::size_t k) -> std::optional<RunResult> {
+      if (k >= run_sources.size() || run_sources[k].empty())
+        return std::nullopt;
+      return read_source(run_sources[k]);
+    };
+  write_sweep_file(path, header, rows, source);
 }
 
 bool is_sweep_file(const std::string& path) {

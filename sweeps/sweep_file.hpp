@@ -3,6 +3,7 @@
 #include "sweeps/grid.hpp"
 #include "sweeps/results_table.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,12 @@ struct SweepContents {
 void write_sweep_file(const std::string& path, const SweepHeader& header,
                       const std::vector<TableRow>& rows,
                       const std::vector<std::string>& run_sources = {});
+
+// The same, taking each row's full run (or none) from run_of_row(k); an empty
+// function writes no /runs.
+using SweepRunSource = std::function<std::optional<RunResult>(std::size_t row)>;
+void write_sweep_file(const std::string& path, const SweepHeader& header,
+                      const std::vector<TableRow>& rows, const SweepRunSource& run_of_row);
 
 // Throws InputError if path is not a sweep file of this schema.
 SweepContents read_sweep_file(const std::string& path);

@@ -1,3 +1,4 @@
+#include "backbone/transitions.hpp"
 #include "dem/dem_backend.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
@@ -25,6 +26,15 @@ double number(const RunResult& r, const std::string& key) {
   if (const auto* d = std::get_if<double>(v))
     return *d;
   return static_cast<double>(std::get<std::int64_t>(*v));
+}
+
+// The DEM's rigidity rule as the run recorded it.
+LocatorOptions out_locator(const RunResult& r) {
+  LocatorOptions o;
+  o.criterion = RigidityCriterion::Pressure;
+  o.pressure_threshold = number(r, "pressure_threshold");
+  o.min_nl = number(r, "min_nl");
+  return o;
 }
 
 // A fast run: the protocol's structure, not converged physics.
@@ -142,6 +152,18 @@ TEST_CASE("the result carries every setting and the states at the transitions", 
   CHECK(out.state_j1->packing.size() == 128);
   CHECK(out.state_j1->z.size() == 128);
   CHECK(at.pressure > number(out, "pressure_threshold"));
+  // phi_J1 is where the rigid cluster dissolves, not where the pressure of the gas
+  // below it does: the J1 state has a backbone; the next sample down is not rigid.
+  CHECK(out.state_j1->observables.n_large >= LocatorOptions{}.min_nl);
+  std::size_t backbone_disks = 0;
+  for (ParticleClass c : out.state_j1->cls)
+    backbone_disks += c == ParticleClass::Backbone;
+  CHECK(backbone_disks > 0);
+  for (const StateObservables& st : dec->states)
+    if (st.phi < at.phi - 1e-12 && st.phi > at.phi - 1.5 * number(out, "sample_dphi"))
+      CHECK_FALSE(is_rigid(st, out_locator(out)));
+  CHECK(out.parameters.find("gas_pressure_below_j1"));
+  CHECK(out.transitions.ns_j1_states >= 1);
 }
 
 TEST_CASE("same request same result, and the same seed gives the same initial disks as FIRE",

@@ -213,7 +213,7 @@ TEST_CASE("a run result survives a round trip through its HDF5 file exactly", "[
   SECTION("the root carries provenance and the result group the summary") {
     const hdf5::File f = hdf5::File::open(path);
     CHECK(f.get_string("program") == "bijam");
-    CHECK(f.get_int64("schema_version") == 1);
+    CHECK(f.get_int64("schema_version") == result_schema);
     CHECK(f.get_uint64("seed") == original.seed);
     CHECK(f.get_int64("N") == 64);
     CHECK(f.attribute_kind("converged") == hdf5::AttributeKind::Bool);

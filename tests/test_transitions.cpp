@@ -43,6 +43,9 @@ StateObservables sample(double phi, const Profile& pr) {
   s.pressure = jammed ? 0.1 * e : 1e-9;
   s.n_large = jammed ? 0.95 : 0.0;
   s.n_small = !jammed ? 0.0 : (phi > pr.phi_c2 ? pr.ns_high : pr.ns_low);
+  // Half the disks large, half small.
+  s.n_large_of_all = 0.5 * s.n_large;
+  s.n_small_of_all = 0.5 * s.n_small;
   return s;
 }
 
@@ -69,6 +72,8 @@ std::size_t index_of(int k) {
 
 TEST_CASE("is_rigid follows the chosen criterion and reads NaN as not rigid", "[transitions]") {
   StateObservables s;
+  s.n_large = 0.9; // a backbone, so that the mechanical signal decides
+  s.n_large_of_all = 0.45;
   LocatorOptions energy, pressure;
   pressure.criterion = RigidityCriterion::Pressure;
   s.energy_per_particle = 2e-16;
@@ -83,6 +88,93 @@ TEST_CASE("is_rigid follows the chosen criterion and reads NaN as not rigid", "[
   s.pressure = std::numeric_limits<double>::quiet_NaN();
   CHECK_FALSE(is_rigid(s, energy));
   CHECK_FALSE(is_rigid(s, pressure));
+}
+
+TEST_CASE("a state with an empty backbone is not rigid, whatever its pressure", "[transitions]") {
+  StateObservables s;
+  LocatorOptions pressure;
+  pressure.criterion = RigidityCriterion::Pressure;
+  s.pressure = 1e-3;
+  s.energy_per_particle = 1e-6;
+  CHECK(is_mechanically_rigid(s, pressure));
+  CHECK_FALSE(is_rigid(s, pressure));
+  CHECK_FALSE(is_rigid(s, LocatorOptions{}));
+  // Without large disks in it, the small ones judge it (a mixture without large
+  // disks, X_S = 1).
+  s.n_small = 0.7;
+  s.n_small_of_all = 0.7;
+  CHECK(is_rigid(s, pressure));
+  // What is left of an eroding DEM cluster, below the midpoint of the n_L jump, and
+  // a few disks in the gas are not the rigid cluster.
+  s.n_large = 0.3;
+  s.n_large_of_all = 0.1;
+  CHECK_FALSE(is_rigid(s, pressure));
+  s.n_large = 0.02;
+  CHECK_FALSE(is_rigid(s, pressure));
+  pressure.min_nl = 0.0;
+  CHECK(is_rigid(s, pressure));
+  s.n_large = s.n_large_of_all = s.n_small = s.n_small_of_all = 0.0;
+  CHECK_FALSE(is_rigid(s, pressure)); // never an empty one
+}
+
+TEST_CASE("DEM-like branch: pressure lingers below the cluster, phi_J1 is where the cluster "
+          "dissolves",
+          "[transitions]") {
+  // The cluster exists down to 0.8500 and is gone below; the colliding gas keeps the
+  // pressure above the threshold down to 0.8470.
+  Trace t{"decompression", {}};
+  for (int k = 0; k <= 100; ++k) {
+    StateObservables s;
+    s.phi = 0.86 - 1e-4 * k;
+    s.pressure = s.phi > 0.8469 ? 1e-5 : 1e-8;
+    const bool cluster = s.phi > 0.84995;
+    s.n_large = cluster ? 0.9 : 0.0;
+    s.n_small = cluster ? 0.8 : 0.0;
+    s.n_large_of_all = 0.5 * s.n_large;
+    s.n_small_of_all = 0.5 * s.n_small;
+    // Below the cluster, a remnant of a few large disks lingers for 3e-4 in phi.
+    if (!cluster && s.phi > 0.84965)
+      s.n_large = 0.04, s.n_large_of_all = 0.02;
+    t.states.push_back(s);
+  }
+  LocatorOptions opt;
+  opt.criterion = RigidityCriterion::Pressure;
+  opt.pressure_threshold = 1e-6;
+  const Transitions tr = locate_transitions(t, opt);
+  REQUIRE(tr.count == 1);
+  CHECK(tr.phi_j1 == Approx(0.85).margin(1e-9));
+  CHECK(t.states[tr.index_j1].n_large > 0.5);
+}
+
+TEST_CASE("n_S at phi_J1 is the median over the window: one eroding sample cannot fake a "
+          "second transition",
+          "[transitions]") {
+  // A cluster eroding over its last 3e-4: the lowest samples have n_S 0.3 while the
+  // plateau above holds 0.55; above 0.87 n_S reaches 0.62, past n_S* = 0.6 but only
+  // 0.07 above the plateau (less than min_rise). With the window n_S1 is the plateau's
+  // and there is one transition; without it the eroded sample alone makes the rise
+  // 0.32 and a second transition appears (the delta = 0.5, X_S = 0.3 DEM artefact).
+  Trace t{"decompression", {}};
+  for (int k = 0; k <= 400; ++k) {
+    StateObservables s;
+    s.phi = 0.88 - 1e-4 * k;
+    s.energy_per_particle = s.phi > 0.84995 ? 1e-10 : 0.0;
+    s.n_large = s.phi > 0.84995 ? 0.95 : 0.0;
+    const bool eroding = s.phi > 0.84995 && s.phi < 0.85025;
+    s.n_small = s.phi <= 0.84995 ? 0.0 : eroding ? 0.3 : (s.phi > 0.87 ? 0.62 : 0.55);
+    s.n_large_of_all = 0.5 * s.n_large;
+    s.n_small_of_all = 0.5 * s.n_small;
+    t.states.push_back(s);
+  }
+  LocatorOptions opt;
+  const Transitions windowed = locate_transitions(t, opt);
+  CHECK(windowed.count == 1);
+  CHECK(windowed.ns_j1 == Approx(0.55));
+  CHECK(windowed.ns_j1_states == 11);
+  opt.ns1_window = 0.0;
+  const Transitions single = locate_transitions(t, opt);
+  CHECK(single.count == 2);
+  CHECK(single.ns_j1 == Approx(0.3));
 }
 
 TEST_CASE("one jump of rigidity, n_L and n_S together: one transition", "[transitions]") {
@@ -142,6 +234,8 @@ TEST_CASE("n_S passing n_S* closer to phi_J1 than min_gap: one transition", "[tr
 
   LocatorOptions narrow = per_species();
   narrow.min_gap = 4e-4;
+  // The n_S1 window must end below phi_J2, or n_S1 is read among the joined states.
+  narrow.ns1_window = 2e-4;
   const Transitions two = locate_transitions(t, narrow);
   CHECK(two.count == 2);
   CHECK(*two.phi_j2 == Approx(0.8206).margin(1e-12));
@@ -297,7 +391,8 @@ TEST_CASE("never jammed, empty, single-species and NaN traces", "[transitions]")
   }
 }
 
-TEST_CASE("the n_S threshold applies to N_S^c / N by default, as in the paper", "[transitions]") {
+TEST_CASE("the n_S threshold applies to N_S^c / N_S by default, to N_S^c / N on request",
+          "[transitions]") {
   Trace t;
   // A rigid branch from 0.90 down to 0.84 where 90 % of the small disks, which are
   // half of all disks, are jammed above 0.86: N_S^c / N = 0.45 never reaches 0.6.
@@ -307,6 +402,8 @@ TEST_CASE("the n_S threshold applies to N_S^c / N by default, as in the paper", 
     s.energy_per_particle = s.phi >= 0.84 ? 1e-10 : 0.0;
     s.n_small = s.phi > 0.86 ? 0.9 : 0.2;
     s.n_small_of_all = 0.5 * s.n_small;
+    s.n_large = 0.95;
+    s.n_large_of_all = 0.475;
     t.states.push_back(s);
   }
   for (int k = 1; k <= 5; ++k) {
@@ -314,12 +411,14 @@ TEST_CASE("the n_S threshold applies to N_S^c / N by default, as in the paper", 
     s.phi = 0.84 - 0.001 * k;
     t.states.push_back(s);
   }
-  CHECK(locate_transitions(t, LocatorOptions{}).count == 1);
-  const Transitions species = locate_transitions(t, per_species());
+  LocatorOptions of_all;
+  of_all.ns_of_all = true;
+  CHECK(locate_transitions(t, of_all).count == 1);
+  const Transitions species = locate_transitions(t, LocatorOptions{});
   CHECK(species.count == 2);
   REQUIRE(species.phi_j2);
   CHECK(*species.phi_j2 == Approx(0.861));
-  LocatorOptions lower;
+  LocatorOptions lower = of_all;
   lower.ns_threshold = 0.4;
   CHECK(locate_transitions(t, lower).count == 2);
 }

@@ -1,0 +1,65 @@
+#include "app/equivalence_command.hpp"
+
+#include "app/result_side.hpp"
+#include "compare/equivalence.hpp"
+#include "compare/equivalence_report.hpp"
+#include "compare/render.hpp"
+#include "compare/report_folder.hpp"
+#include "packing/error.hpp"
+
+#include <fmt/format.h>
+#include <iostream>
+
+namespace bijam::app {
+
+EquivalenceCommand::EquivalenceCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "equivalence",
+      "The equivalence map: overdamped (and paper-damped) DEM against FIRE at every common "
+      "grid point, paired by seed, with a verdict per point and overall (grids: "
+      "sweeps/crosscheck/*.toml).");
+  command_->add_option("fire", fire_, "the FIRE sweep (or run) file: the reference")->required();
+  command_->add_option("overdamped", overdamped_, "the overdamped DEM sweep (or run) file")
+      ->required();
+  command_->add_option("paper", paper_, "the paper-damped DEM sweep (or run) file (optional)");
+  command_
+      ->add_option("-o,--output", output_,
+                   "the report's folder (absent, or a previous equivalence report, which is "
+                   "replaced)")
+      ->required();
+  command_->add_option("--tolerance", tolerance_, "|DEM - FIRE| of phi_J1 that agrees, in [0, 0.1]")
+      ->capture_default_str();
+  command_
+      ->add_option("--sigmas", sigmas_,
+                   "a difference within this many standard errors agrees too, in [0, 10]")
+      ->capture_default_str();
+  command_->footer("Exit status: 0 report written; 2 bad input, nothing written; 1 other "
+                   "failure.");
+}
+
+int EquivalenceCommand::execute() const {
+  if (!(tolerance_ >= 0.0 && tolerance_ <= 0.1))
+    throw InputError(fmt::format("--tolerance = {} must lie in [0, 0.1]", tolerance_));
+  if (!(sigmas_ >= 0.0 && sigmas_ <= 10.0))
+    throw InputError(fmt::format("--sigmas = {} must lie in [0, 10]", sigmas_));
+  const auto folder = check_report_folder(output_, equivalence_report_marker);
+  const CrosscheckSide fire = read_side(fire_);
+  const CrosscheckSide overdamped = read_side(overdamped_);
+  std::optional<CrosscheckSide> paper;
+  if (!paper_.empty())
+    paper = read_side(paper_);
+  EquivalenceOptions options;
+  options.phi_tolerance = tolerance_;
+  options.sigmas = sigmas_;
+  const Equivalence e = equivalence(fire, overdamped, paper ? &*paper : nullptr, options);
+  if (find_gnuplot().empty())
+    throw InputError("gnuplot is not installed (not found on PATH); the report's maps need it "
+                     "(Debian: apt-get install gnuplot-nox)");
+  write_equivalence_report(folder, {&fire, &overdamped, paper ? &*paper : nullptr}, e);
+  std::cout << fmt::format("{}: report.md, maps.png and maps.dat\n", folder.string());
+  for (const std::string& line : equivalence_summary(e))
+    std::cout << "  " << line << '\n';
+  return 0;
+}
+
+} // namespace bijam::app

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace bijam::app {
+
+// `bijam equivalence FIRE.h5 DEM_OVERDAMPED.h5 [DEM_PAPER.h5] -o REPORT`: the
+// equivalence map of slow DEM and energy minimisation (sweeps/crosscheck/*.toml).
+class EquivalenceCommand {
+public:
+  explicit EquivalenceCommand(CLI::App& parent);
+  CLI::App* command() const { return command_; }
+  int execute() const;
+
+private:
+  CLI::App* command_;
+  std::string fire_, overdamped_, paper_, output_;
+  double tolerance_ = 0.002, sigmas_ = 2.0;
+};
+
+} // namespace bijam::app

@@ -1,0 +1,106 @@
+#include "app/result_side.hpp"
+
+#include "compare/convergence_file.hpp"
+#include "io/run_record.hpp"
+#include "packing/composition.hpp"
+#include "packing/error.hpp"
+#include "sweeps/grid.hpp"
+#include "sweeps/results_table.hpp"
+#include "sweeps/sweep_file.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+
+namespace bijam::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+CrosscheckRun run_of(const TableRow& r) {
+  CrosscheckRun c;
+  c.delta = r.number("delta");
+  // A failed task of an f_n grid records the f_n it asked for, not X_S.
+  c.xs_requested = std::isfinite(r.number("xs_requested")) ? r.number("xs_requested")
+                                                           : xs_from_fn(r.number("fn"), c.delta);
+  c.xs = r.number("xs");
+  c.fn = r.number("fn");
+  c.n = static_cast<std::size_t>(std::max(0.0, r.number("N")));
+  c.seed = r.unsigned_number("seed");
+  c.finished = r.status != "failed";
+  c.transitions = std::isfinite(r.number("transitions"))
+                      ? static_cast<int>(std::lround(r.number("transitions")))
+                      : 0;
+  c.phi_j1 = r.number("phi_J1");
+  c.phi_j2 = r.number("phi_J2");
+  return c;
+}
+
+std::string with_options(std::string label,
+                         const std::vector<std::pair<std::string, std::string>>& o) {
+  for (const char* key : {"minimiser", "rate", "damping"})
+    for (const auto& [k, v] : o)
+      if (k == key) {
+        // TOML numbers arrive as their exact decimal expansion; show them as typed.
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        label += end && *end == '\0' && !v.empty() ? fmt::format(", {} {:g}", k, x)
+                                                   : fmt::format(", {} {}", k, v);
+      }
+  return label;
+}
+
+} // namespace
+
+CrosscheckSide read_side(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(fmt::format("cannot read '{}': no such file", path));
+  CrosscheckSide s;
+  s.source = path;
+  if (is_sweep_file(path)) {
+    const SweepContents c = read_sweep_file(path);
+    s.kind = "sweep";
+    for (const TableRow& r : c.rows)
+      s.runs.push_back(run_of(r));
+    std::string contact;
+    for (const TableRow& r : c.rows)
+      if (contact.empty())
+        contact = r.text("contact");
+    s.label = fmt::format("{}{}{}", c.header.backend, contact.empty() ? "" : ", ", contact);
+    try {
+      s.label = with_options(s.label, parse_grid(c.header.grid_text, c.header.grid_path).options);
+    } catch (const InputError&) {
+      // The grid text is only used for the label here.
+    }
+    return s;
+  }
+  if (is_convergence_file(path))
+    throw InputError(fmt::format("{} is a bijam convergence study (bijam converge), not a sweep "
+                                 "or run file; compare takes two sweep or run files",
+                                 path));
+  const RunResult run = read_run_file(path);
+  s.kind = "run";
+  s.runs.push_back(run_of(row_from_result(Task{}, run)));
+  s.label = fmt::format("{}, {}", run.backend, run.contact);
+  if (run.backend == "fire")
+    s.label += ", minimiser " + run.minimiser;
+  for (const char* key : {"rate", "damping"})
+    if (const ParameterValue* v = run.parameters.find(key))
+      s.label += std::visit(
+          [&](const auto& x) -> std::string {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, std::string>)
+              return fmt::format(", {} {}", key, x);
+            else if constexpr (std::is_same_v<T, double>)
+              return fmt::format(", {} {:g}", key, x);
+            else
+              return "";
+          },
+          *v);
+  return s;
+}
+
+} // namespace bijam::app

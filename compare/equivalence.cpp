@@ -1,0 +1,130 @@
+#include "compare/equivalence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <tuple>
+
+namespace bijam {
+
+namespace {
+
+using Key = std::tuple<double, double, std::size_t>;
+
+Key key_of(const CrosscheckPoint& p) {
+  return {p.delta, p.xs_requested, p.n};
+}
+
+// The most common transition count of one side's seeds at a point.
+std::string count_text(const CrosscheckCell& c) {
+  return fmt::format("{} of {} seed(s) with two transitions", c.two, c.runs);
+}
+
+RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o) {
+  RegimeVerdict v;
+  v.present = true;
+  v.counts_agree = p.count_mismatch == 0;
+  const double err = p.j1.present && std::isfinite(p.j1.error) ? p.j1.error : 0.0;
+  v.j1_agree = p.j1.present && (std::fabs(p.j1.value) <= o.phi_tolerance ||
+                                (err > 0.0 && std::fabs(p.j1.value) <= o.sigmas * err));
+  std::vector<std::string> why;
+  if (!v.counts_agree) {
+    // A second transition on one side only: say how far above phi_J1 it was found,
+    // since one just above the minimum gap is a definition at its edge, not physics.
+    const bool dem_two = p.a.two > p.b.two;
+    const CrosscheckCell& with = dem_two ? p.a : p.b;
+    std::string edge;
+    if (with.j2.count > 0 && with.j1.count > 0) {
+      const double gap = with.j2.mean - with.j1.mean;
+      edge = fmt::format(", J2 - J1 = {:.4f}{}", gap,
+                         gap < 0.01 ? " (near the 0.005 minimum gap: a borderline second "
+                                      "transition)"
+                                    : "");
+    }
+    why.push_back(fmt::format("transition counts differ: DEM {}, FIRE {}; the second transition "
+                              "is {}'s only{}",
+                              count_text(p.a), count_text(p.b), dem_two ? "DEM" : "FIRE", edge));
+  }
+  if (!p.j1.present)
+    why.push_back("phi_J1 missing on one side (a failed or never-jammed run)");
+  else if (!v.j1_agree)
+    why.push_back(fmt::format(
+        "DEM phi_J1 {} FIRE's by {:.4f}{}", p.j1.value > 0 ? "above" : "below",
+        std::fabs(p.j1.value),
+        err > 0.0 ? fmt::format(" ({:.1f} standard errors)", std::fabs(p.j1.value) / err)
+                  : std::string(" (one seed: no error estimate)")));
+  if (why.empty()) {
+    v.verdict = "agree";
+  } else {
+    v.verdict = why.front();
+    for (std::size_t k = 1; k < why.size(); ++k)
+      v.verdict += "; " + why[k];
+  }
+  return v;
+}
+
+RegimeSummary summarise(const std::vector<EquivalencePoint>& points, bool paper,
+                        const EquivalenceOptions& o) {
+  RegimeSummary s;
+  std::size_t with_j1 = 0;
+  for (const EquivalencePoint& p : points) {
+    const auto& cp = paper ? p.paper : p.overdamped;
+    const RegimeVerdict& v = paper ? p.paper_verdict : p.overdamped_verdict;
+    if (!cp)
+      continue;
+    ++s.points;
+    s.counts_agree += v.counts_agree;
+    s.j1_agree += v.j1_agree;
+    s.both_agree += v.counts_agree && v.j1_agree;
+    if (cp->j1.present) {
+      ++with_j1;
+      s.mean_j1 += cp->j1.value;
+      s.significant_j1 += std::isfinite(cp->j1.error) && cp->j1.error > 0.0 &&
+                          std::fabs(cp->j1.value) > o.sigmas * cp->j1.error;
+    }
+  }
+  if (with_j1)
+    s.mean_j1 /= static_cast<double>(with_j1);
+  const auto need = o.required_fraction * static_cast<double>(s.points);
+  s.passes = s.points > 0 && static_cast<double>(s.counts_agree) >= need &&
+             static_cast<double>(s.j1_agree) >= need;
+  return s;
+}
+
+} // namespace
+
+Equivalence equivalence(const CrosscheckSide& fire, const CrosscheckSide& overdamped,
+                        const CrosscheckSide* paper, const EquivalenceOptions& options) {
+  Equivalence e;
+  e.options = options;
+  e.has_paper = paper != nullptr;
+  std::map<Key, EquivalencePoint> by_key;
+  const Crosscheck od = crosscheck(overdamped, fire);
+  for (const CrosscheckPoint& p : od.points) {
+    EquivalencePoint& q = by_key[key_of(p)];
+    q.delta = p.delta;
+    q.xs_requested = p.xs_requested;
+    q.n = p.n;
+    q.overdamped = p;
+    q.overdamped_verdict = judge(p, options);
+  }
+  if (paper) {
+    const Crosscheck pc = crosscheck(*paper, fire);
+    for (const CrosscheckPoint& p : pc.points) {
+      EquivalencePoint& q = by_key[key_of(p)];
+      q.delta = p.delta;
+      q.xs_requested = p.xs_requested;
+      q.n = p.n;
+      q.paper = p;
+      q.paper_verdict = judge(p, options);
+    }
+  }
+  for (auto& [k, p] : by_key)
+    e.points.push_back(std::move(p));
+  e.overdamped = summarise(e.points, false, options);
+  e.paper = summarise(e.points, true, options);
+  return e;
+}
+
+} // namespace bijam

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "compare/crosscheck.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+// The equivalence map: does slow DEM give the jamming diagram that energy
+// minimisation gives? Overdamped DEM - FIRE and paper-damped DEM - FIRE at every
+// common grid point, paired by seed (same seed = same initial disks).
+namespace bijam {
+
+struct EquivalenceOptions {
+  double phi_tolerance = 0.002;   // |DEM - FIRE| of phi_J1 at or below this agrees...
+  double sigmas = 2.0;            // ...and so does one within this many standard errors
+  double required_fraction = 0.9; // of the points, for the overall verdict
+};
+
+// One DEM regime against FIRE at one grid point.
+struct RegimeVerdict {
+  bool present = false;      // the point is in both files
+  bool counts_agree = false; // every paired seed finds the same number of transitions
+  bool j1_agree = false;     // phi_J1 within the tolerance or the sigmas
+  std::string verdict;       // "agree", or what differs and its likely cause
+};
+
+struct EquivalencePoint {
+  double delta = 0.0, xs_requested = 0.0;
+  std::size_t n = 0;
+  std::optional<CrosscheckPoint> overdamped, paper; // A = DEM, B = FIRE
+  RegimeVerdict overdamped_verdict, paper_verdict;
+};
+
+struct RegimeSummary {
+  std::size_t points = 0, counts_agree = 0, j1_agree = 0, both_agree = 0;
+  double mean_j1 = 0.0;           // mean of DEM - FIRE over the points with phi_J1 on both
+  std::size_t significant_j1 = 0; // points where it exceeds the sigmas
+  bool passes = false;            // both fractions reach required_fraction
+};
+
+struct Equivalence {
+  EquivalenceOptions options;
+  std::vector<EquivalencePoint> points; // by delta, then X_S
+  RegimeSummary overdamped, paper;
+  bool has_paper = false;
+};
+
+// Throws InputError if the DEM files share no grid point with the FIRE file.
+Equivalence equivalence(const CrosscheckSide& fire, const CrosscheckSide& overdamped,
+                        const CrosscheckSide* paper, const EquivalenceOptions& options = {});
+
+} // namespace bijam

@@ -1,0 +1,239 @@
+#include "compare/equivalence_report.hpp"
+
+#include "compare/render.hpp"
+#include "compare/report_folder.hpp"
+#include "packing/version.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+namespace bijam {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string dat(double x) {
+  return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
+}
+
+std::string diff_cell(const std::optional<CrosscheckPoint>& p, bool j2) {
+  if (!p)
+    return "–";
+  const Difference& d = j2 ? p->j2 : p->j1;
+  if (!d.present)
+    return "–";
+  return std::isfinite(d.error) && d.pairs > 1 ? fmt::format("{:+.4f} ± {:.4f}", d.value, d.error)
+                                               : fmt::format("{:+.4f} (1 seed)", d.value);
+}
+
+std::string fire_cell(const EquivalencePoint& p) {
+  const auto& cp = p.overdamped ? p.overdamped : p.paper;
+  if (!cp || cp->b.j1.count == 0)
+    return "–";
+  const SeedStat& s = cp->b.j1;
+  return s.count > 1 ? fmt::format("{:.4f} ± {:.4f}", s.mean, s.sem)
+                     : fmt::format("{:.4f} (1 run)", s.mean);
+}
+
+std::string counts_cell(const EquivalencePoint& p) {
+  auto two = [](const std::optional<CrosscheckPoint>& cp, bool dem) -> std::string {
+    if (!cp)
+      return "–";
+    const CrosscheckCell& c = dem ? cp->a : cp->b;
+    return fmt::format("{}/{}", c.two, c.runs);
+  };
+  return fmt::format("{} · {} · {}", two(p.overdamped ? p.overdamped : p.paper, false),
+                     two(p.overdamped, true), two(p.paper, true));
+}
+
+std::string short_verdict(const RegimeVerdict& v) {
+  if (!v.present)
+    return "–";
+  if (v.counts_agree && v.j1_agree)
+    return "agree";
+  std::string s;
+  if (!v.counts_agree)
+    s = "**counts**";
+  if (!v.j1_agree)
+    s += std::string(s.empty() ? "" : ", ") + "**phi_J1**";
+  return s;
+}
+
+std::string percent(std::size_t k, std::size_t n) {
+  return n ? fmt::format("{} of {} ({:.0f} %)", k, n,
+                         100.0 * static_cast<double>(k) / static_cast<double>(n))
+           : std::string("none");
+}
+
+std::string regime_lines(const char* name, const RegimeSummary& s, const EquivalenceOptions& o,
+                         bool bar) {
+  std::string out = fmt::format(
+      "- **{}**: transition counts agree at {}; phi_J1 agrees (within {} or {} standard "
+      "errors) at {}; both at {}. Mean DEM - FIRE of phi_J1 {:+.4f}; {} point(s) differ by more "
+      "than {} standard errors.",
+      name, percent(s.counts_agree, s.points), o.phi_tolerance, o.sigmas,
+      percent(s.j1_agree, s.points), percent(s.both_agree, s.points), s.mean_j1, s.significant_j1,
+      o.sigmas);
+  if (bar)
+    out +=
+        fmt::format(" Verdict: **{}** (needs {:.0f} % on both).",
+                    s.passes ? "equivalent" : "not shown equivalent", 100.0 * o.required_fraction);
+  return out + "\n";
+}
+
+std::string source_line(const char* tag, const CrosscheckSide* s) {
+  if (!s)
+    return fmt::format("- {}: not given\n", tag);
+  return fmt::format("- {}: `{}` ({}, {} runs)\n", tag, fs::path(s->source).filename().string(),
+                     s->label, s->runs.size());
+}
+
+std::string data_file(const Equivalence& e) {
+  std::string s = "# delta X_S od_dphi_J1 od_error paper_dphi_J1 paper_error od_counts_differ "
+                  "paper_counts_differ\n";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const EquivalencePoint& p : e.points) {
+    auto value = [&](const std::optional<CrosscheckPoint>& cp) {
+      return cp && cp->j1.present ? cp->j1.value : nan;
+    };
+    auto error = [&](const std::optional<CrosscheckPoint>& cp) {
+      return cp && cp->j1.present && std::isfinite(cp->j1.error) ? cp->j1.error : nan;
+    };
+    s += fmt::format("{} {} {} {} {} {} {} {}\n", dat(p.delta), dat(p.xs_requested),
+                     dat(value(p.overdamped)), dat(error(p.overdamped)), dat(value(p.paper)),
+                     dat(error(p.paper)), p.overdamped && p.overdamped->count_mismatch ? 1 : 0,
+                     p.paper && p.paper->count_mismatch ? 1 : 0);
+  }
+  return s;
+}
+
+Figure maps_figure(const Equivalence& e) {
+  double lim = 0.002;
+  for (const EquivalencePoint& p : e.points) {
+    if (p.overdamped && p.overdamped->j1.present)
+      lim = std::max(lim, std::fabs(p.overdamped->j1.value));
+    if (p.paper && p.paper->j1.present)
+      lim = std::max(lim, std::fabs(p.paper->j1.value));
+  }
+  auto panel = [&](const char* title, int value, int mismatch) {
+    return fmt::format(
+        "set title '{}'\n"
+        "plot 'maps.dat' using 2:1:{} with points pt 5 ps 3.2 lc palette notitle, \\\n"
+        "     '' using 2:(${} > 0 ? $1 : NaN) with points pt 6 ps 4 lw 2 lc rgb 'black' "
+        "title 'transition counts differ'\n",
+        title, value, mismatch);
+  };
+  Figure f;
+  f.data = data_file(e);
+  f.script = fmt::format(
+      "# DEM - FIRE of phi_J1 over the grid, written by bijam equivalence. Restyle freely,\n"
+      "# then redraw with `gnuplot maps.gp` run in this folder.\n"
+      "if (!exists(\"outfile\")) outfile = 'maps.png'\n"
+      "set encoding utf8\n"
+      "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
+      "  set terminal pngcairo size {},600 enhanced font \"sans,12\"\n"
+      "}} else {{\n"
+      "  set terminal png size {},600\n"
+      "}}\n"
+      "set output outfile\n"
+      "set xlabel 'X_S (requested)'\n"
+      "set ylabel '{{/Symbol d}} = r_S / r_L'\n"
+      "set xrange [-0.05:1.0]\n"
+      "set yrange [0:1.0]\n"
+      "set cbrange [{}:{}]\n"
+      "set cblabel '{{/Symbol D}}{{/Symbol f}}_{{J1}} = DEM - FIRE' offset -1, 0\n"
+      "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\n"
+      "set grid lc rgb '#d0d0d0'\n"
+      "set key below\n"
+      "set multiplot layout 1,{}\n"
+      "{}{}"
+      "unset multiplot\n",
+      e.has_paper ? 1400 : 760, e.has_paper ? 1400 : 760, dat(-lim), dat(lim), e.has_paper ? 2 : 1,
+      panel("overdamped DEM - FIRE", 3, 7),
+      e.has_paper ? panel("paper-damped DEM - FIRE", 5, 8) : std::string());
+  return f;
+}
+
+std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
+  const EquivalenceOptions& o = e.options;
+  std::string s = std::string(equivalence_report_marker) + "\n";
+  s += "# Slow DEM against energy minimisation: the equivalence map\n\n";
+  s += fmt::format("Written by bijam {}. Same seed = same initial disks in every file; "
+                   "differences are DEM - FIRE, the mean of the per-seed differences ± its "
+                   "standard error.\n\n",
+                   version);
+  s += source_line("FIRE (reference)", src.fire);
+  s += source_line("DEM, overdamped", src.overdamped);
+  s += source_line("DEM, paper damping", src.paper);
+  s += "\n## Verdict\n\n";
+  s += regime_lines("overdamped DEM", e.overdamped, o, true);
+  if (e.has_paper)
+    s += regime_lines("paper-damped DEM", e.paper, o, false);
+  s += "\n![DEM - FIRE of phi_J1 over the grid](maps.png)\n\n";
+  s += "## Every grid point\n\n";
+  s += "Counts: seeds with two transitions / finished seeds, for FIRE · overdamped DEM · "
+       "paper DEM.\n\n";
+  s += "| delta | X_S | FIRE phi_J1 | overdamped - FIRE: J1 | J2 | paper - FIRE: J1 | J2 | "
+       "counts | overdamped | paper |\n";
+  s += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const EquivalencePoint& p : e.points)
+    s += fmt::format("| {:g} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.delta,
+                     p.xs_requested, fire_cell(p), diff_cell(p.overdamped, false),
+                     diff_cell(p.overdamped, true), diff_cell(p.paper, false),
+                     diff_cell(p.paper, true), counts_cell(p), short_verdict(p.overdamped_verdict),
+                     short_verdict(p.paper_verdict));
+  auto disagreements = [&](bool paper) {
+    std::string out;
+    for (const EquivalencePoint& p : e.points) {
+      const RegimeVerdict& v = paper ? p.paper_verdict : p.overdamped_verdict;
+      if (v.present && !(v.counts_agree && v.j1_agree))
+        out += fmt::format("- delta = {:g}, X_S = {:g}: {}\n", p.delta, p.xs_requested, v.verdict);
+    }
+    return out.empty() ? std::string("none\n") : out;
+  };
+  s += "\n## Where overdamped DEM and FIRE disagree\n\n" + disagreements(false);
+  if (e.has_paper)
+    s += "\n## Where paper-damped DEM and FIRE differ\n\n" + disagreements(true);
+  s += fmt::format(
+      "\n## Method\n\n"
+      "Both backends locate the transitions with the same code (backbone/transitions): "
+      "phi_J1 is the lowest phi of the decompression branch whose rigid cluster is non-empty "
+      "and whose mechanical signal (FIRE: minimised energy per disk; DEM: pressure) is above "
+      "its threshold; phi_J2 where n_S reaches n_S*. FIRE brackets phi_J1 to its "
+      "--j1-resolution by bisection; DEM resolves it to its sample spacing. A point's "
+      "transition counts agree when every seed finds the same number of transitions in both "
+      "files; phi_J1 agrees when |DEM - FIRE| <= {} or <= {} standard errors of the paired "
+      "difference.\n",
+      o.phi_tolerance, o.sigmas);
+  return s;
+}
+
+} // namespace
+
+void write_equivalence_report(const fs::path& folder, const EquivalenceSources& src,
+                              const Equivalence& e) {
+  publish_report_folder(folder, [&](const fs::path& temp) {
+    FigureFiles files = figure_files((temp / "maps.png").string());
+    render_figure(maps_figure(e), files);
+    write_report_file(temp / "report.md", report_md(src, e));
+  });
+}
+
+std::vector<std::string> equivalence_summary(const Equivalence& e) {
+  std::vector<std::string> out;
+  auto line = [&](const char* name, const RegimeSummary& s) {
+    out.push_back(fmt::format(
+        "{}: counts agree at {} of {} points, phi_J1 at {}; mean DEM - "
+        "FIRE {:+.4f}{}",
+        name, s.counts_agree, s.points, s.j1_agree, s.mean_j1,
+        &s == &e.overdamped ? (s.passes ? "; equivalent" : "; not shown equivalent") : ""));
+  };
+  line("overdamped DEM - FIRE", e.overdamped);
+  if (e.has_paper)
+    line("paper-damped DEM - FIRE", e.paper);
+  return out;
+}
+
+} // namespace bijam
