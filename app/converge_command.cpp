@@ -275,28 +275,8 @@ int ConvergeCommand::execute() const {
     if (pass.common[k] == "--init")
       inputs.push_back(pass.common[k + 1]);
   check_output(output_, OutputKind::Convergence, inputs, force_);
-  std::error_code ec;
-  if (fs::exists(output_, ec)) {
-    if (!resume_)
-      bad(fmt::format("{} already exists: pass --resume to reuse its finished runs (in {}) and "
-                      "replace it, or choose another output",
-                      output_, parts));
-  }
-  if (fs::exists(parts, ec)) {
-    if (!fs::is_directory(parts, ec))
-      bad(fmt::format("{} exists and is not a folder", parts));
-    if (!resume_)
-      bad(fmt::format("{} holds the runs of an earlier study: pass --resume to reuse them, or "
-                      "remove it",
-                      parts));
-  }
-  const std::string report = report_.empty() ? default_report_folder(output_) : report_;
-  const fs::path folder = check_report_folder(report, convergence_report_marker);
-  if (folder == fs::absolute(parts).lexically_normal())
-    bad(fmt::format("the report folder {} is the parts folder; choose another --report", report));
-  if (find_gnuplot().empty())
-    bad("gnuplot is not installed (not found on PATH); the report's figure needs it (Debian: "
-        "apt-get install gnuplot-nox)");
+  const fs::path folder =
+      check_study_folders(output_, parts, resume_, report_, convergence_report_marker);
 
   // Held to the end: a second converge (or --resume) of this output is refused.
   const OutputLock claim(output_);

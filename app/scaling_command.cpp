@@ -180,29 +180,10 @@ int ScalingCommand::execute() const {
   const std::string parts = output_ + ".parts";
   check_output_writable(output_);
   std::error_code ec;
-  if (fs::exists(output_, ec)) {
-    if (!is_scaling_file(output_))
-      bad(fmt::format("{} exists and is not a bijam scaling file; choose another output", output_));
-    if (!resume_)
-      bad(fmt::format("{} already exists: pass --resume to reuse its finished runs (in {}) and "
-                      "replace it, or choose another output",
-                      output_, parts));
-  }
-  if (fs::exists(parts, ec)) {
-    if (!fs::is_directory(parts, ec))
-      bad(fmt::format("{} exists and is not a folder", parts));
-    if (!resume_)
-      bad(fmt::format("{} holds the runs of an earlier study: pass --resume to reuse them, or "
-                      "remove it",
-                      parts));
-  }
-  const std::string report = report_.empty() ? default_report_folder(output_) : report_;
-  const fs::path folder = check_report_folder(report, scaling_report_marker);
-  if (folder == fs::absolute(parts).lexically_normal())
-    bad(fmt::format("the report folder {} is the parts folder; choose another --report", report));
-  if (find_gnuplot().empty())
-    bad("gnuplot is not installed (not found on PATH); the report's figures need it (Debian: "
-        "apt-get install gnuplot-nox)");
+  if (fs::exists(output_, ec) && !is_scaling_file(output_))
+    bad(fmt::format("{} exists and is not a bijam scaling file; choose another output", output_));
+  const fs::path folder =
+      check_study_folders(output_, parts, resume_, report_, scaling_report_marker);
 
   BatchOptions batch;
   batch.parts = parts;

@@ -1,5 +1,7 @@
 #include "app/study_arguments.hpp"
 
+#include "compare/render.hpp"
+#include "compare/report_folder.hpp"
 #include "packing/error.hpp"
 
 #include <charconv>
@@ -81,6 +83,34 @@ std::string default_report_folder(const std::string& output) {
 std::string duration_text(double s) {
   const auto t = static_cast<long>(s + 0.5);
   return t >= 60 ? fmt::format("{}m{:02d}s", t / 60, t % 60) : fmt::format("{:.1f}s", s);
+}
+
+std::filesystem::path check_study_folders(const std::string& output, const std::string& parts,
+                                          bool resume, const std::string& report_option,
+                                          const std::string& marker) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(output, ec) && !resume)
+    throw InputError(fmt::format("{} already exists: pass --resume to reuse its finished runs (in "
+                                 "{}) and replace it, or choose another output",
+                                 output, parts));
+  if (fs::exists(parts, ec)) {
+    if (!fs::is_directory(parts, ec))
+      throw InputError(fmt::format("{} exists and is not a folder", parts));
+    if (!resume)
+      throw InputError(fmt::format("{} holds the runs of an earlier study: pass --resume to reuse "
+                                   "them, or remove it",
+                                   parts));
+  }
+  const std::string report = report_option.empty() ? default_report_folder(output) : report_option;
+  const fs::path folder = check_report_folder(report, marker);
+  if (folder == fs::absolute(parts).lexically_normal())
+    throw InputError(
+        fmt::format("the report folder {} is the parts folder; choose another --report", report));
+  if (find_gnuplot().empty())
+    throw InputError("gnuplot is not installed (not found on PATH); the report's figures need it "
+                     "(Debian: apt-get install gnuplot-nox)");
+  return folder;
 }
 
 } // namespace bijam::app

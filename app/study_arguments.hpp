@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,15 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text);
 
 // OUT.h5 -> OUT; OUT -> OUT.report.
 std::string default_report_folder(const std::string& output);
+
+// The parts folder and report folder of a resumable study writing `output`: an
+// existing output or parts folder needs --resume (resume), the parts must be a
+// folder, the report folder (report_option, or default_report_folder) must pass
+// check_report_folder with `marker` and differ from the parts, and gnuplot must be
+// there. Returns the report folder; throws InputError with one line otherwise.
+std::filesystem::path check_study_folders(const std::string& output, const std::string& parts,
+                                          bool resume, const std::string& report_option,
+                                          const std::string& marker);
 
 // 75 s -> "1m15s", 4.2 s -> "4.2s".
 std::string duration_text(double seconds);

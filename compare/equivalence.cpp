@@ -100,26 +100,21 @@ Equivalence equivalence(const CrosscheckSide& fire, const CrosscheckSide& overda
   e.options = options;
   e.has_paper = paper != nullptr;
   std::map<Key, EquivalencePoint> by_key;
-  const Crosscheck od = crosscheck(overdamped, fire);
-  for (const CrosscheckPoint& p : od.points) {
-    EquivalencePoint& q = by_key[key_of(p)];
-    q.delta = p.delta;
-    q.xs_requested = p.xs_requested;
-    q.n = p.n;
-    q.overdamped = p;
-    q.overdamped_verdict = judge(p, options);
-  }
-  if (paper) {
-    const Crosscheck pc = crosscheck(*paper, fire);
-    for (const CrosscheckPoint& p : pc.points) {
+  // Each DEM regime against FIRE, its points merged into one row per grid point.
+  auto add = [&](const CrosscheckSide& dem, std::optional<CrosscheckPoint> EquivalencePoint::*slot,
+                 RegimeVerdict EquivalencePoint::*verdict) {
+    for (const CrosscheckPoint& p : crosscheck(dem, fire).points) {
       EquivalencePoint& q = by_key[key_of(p)];
       q.delta = p.delta;
       q.xs_requested = p.xs_requested;
       q.n = p.n;
-      q.paper = p;
-      q.paper_verdict = judge(p, options);
+      q.*slot = p;
+      q.*verdict = judge(p, options);
     }
-  }
+  };
+  add(overdamped, &EquivalencePoint::overdamped, &EquivalencePoint::overdamped_verdict);
+  if (paper)
+    add(*paper, &EquivalencePoint::paper, &EquivalencePoint::paper_verdict);
   for (auto& [k, p] : by_key)
     e.points.push_back(std::move(p));
   e.overdamped = summarise(e.points, false, options);
