@@ -42,7 +42,7 @@ bool is_png(const fs::path& p) {
 
 // A quick packing with two transitions (N = 128, harmonic, checked below) and
 // one with one transition, made once for every test case.
-const char* two_args = "--delta 0.15 --xs 0.1 -N 128 --contact harmonic --phi-step 0.01 --quiet";
+const char* two_args = "--delta 0.15 --xs 0.05 -N 128 --contact harmonic --phi-step 0.01 --quiet";
 const char* one_args =
     "--delta 0.714285714 --fn 0.5 -N 64 --contact harmonic --phi-step 0.01 --quiet";
 

@@ -15,7 +15,9 @@ namespace {
 
 RunRequest small_disks_request(BackboneRule rule) {
   RunRequest r;
-  r.composition = composition_from_xs(0.15, 0.1, 1000);
+  // Deep in the two-transition region (n_S1 0.27-0.43 per species, far from n_S* =
+  // 0.6), so the second transition does not hang on the build's rounding.
+  r.composition = composition_from_xs(0.1, 0.05, 1000);
   r.seed = 1;
   r.network.rule = rule;
   return r;
