@@ -1,5 +1,6 @@
 #include "app/reanalyse_command.hpp"
 
+#include "app/output_rule.hpp"
 #include "app/summary.hpp"
 #include "backbone/reanalysis.hpp"
 #include "io/atomic_file.hpp"
@@ -29,23 +30,6 @@ nlohmann::ordered_json row_json(const TableRow& row) {
     std::visit([&, k = key](const auto& v) { j[k] = v; }, *value);
   }
   return j;
-}
-
-void check_paths(const std::string& input, const std::string& output, bool force) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(input, ec))
-    throw InputError(fmt::format("input '{}' does not exist", input));
-  if (fs::exists(output, ec)) {
-    if (fs::equivalent(input, output, ec))
-      throw InputError(
-          fmt::format("output '{}' is the input: reanalyse never replaces its input", output));
-    if (!force)
-      throw InputError(fmt::format("output '{}' exists: give another name, or --force to "
-                                   "replace it",
-                                   output));
-  }
-  check_output_writable(output);
 }
 
 } // namespace
@@ -82,7 +66,7 @@ ReanalyseCommand::ReanalyseCommand(CLI::App& parent) {
   command_->add_flag("--json", json_,
                      "print the re-analysed summary as JSON (a run: one object; a sweep: an "
                      "array of rows)");
-  command_->add_flag("--force", force_, "replace an existing output file");
+  add_force_flag(*command_, force_);
   command_->footer("Exit status: 0 written; 2 bad input (one line on stderr, nothing written).");
 }
 
@@ -117,7 +101,11 @@ int ReanalyseCommand::execute() const {
       throw InputError(fmt::format("--ns1-window = {} must lie in [0, 0.05]", ns1_window_));
     choice.ns1_window = ns1_window_;
   }
-  check_paths(input_, output_, force_);
+  std::error_code ec;
+  if (!std::filesystem::exists(input_, ec))
+    throw InputError(fmt::format("input '{}' does not exist", input_));
+  check_output(output_, is_sweep_file(input_) ? OutputKind::Sweep : OutputKind::Run, {input_},
+               force_);
 
   if (!is_sweep_file(input_)) {
     const RunResult run = reanalyse_run(read_run_file(input_), choice);

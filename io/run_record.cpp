@@ -487,8 +487,9 @@ Summary run_summary(const RunResult& r) {
     field("E", "", &StateObservables::energy_per_particle);
     field("rattlers", "", &StateObservables::rattler_fraction);
     // Maxwell's count on the backbone: isostatic at jamming is 2 N' - 1 contacts.
+    // It needs the full state; a re-analysed transition on a trace point has none.
     const std::optional<Isostaticity> iso =
-        o ? std::optional<Isostaticity>(isostaticity(*state)) : std::nullopt;
+        present && state ? std::optional<Isostaticity>(isostaticity(*state)) : std::nullopt;
     put(fmt::format("backbone_disks{}", k), iso ? count(iso->disks) : SummaryValue());
     put(fmt::format("backbone_contacts{}", k), iso ? count(iso->contacts) : SummaryValue());
     put(fmt::format("isostatic_contacts{}", k), iso ? count(iso->isostatic) : SummaryValue());

@@ -14,6 +14,7 @@ TEST_CASE("reanalyse a run and a sweep; never its input, never an existing file"
                     dir.path, cap.path)
               .status == 0);
   const std::string before = slurp(dir.path / "run.h5");
+  { std::ofstream(dir.path / "notes.txt") << "mine"; }
 
   const Outcome re = run_bijam("reanalyse run.h5 -o re.h5 --backbone pruned --ns-fraction all "
                                "--json",
@@ -28,7 +29,7 @@ TEST_CASE("reanalyse a run and a sweep; never its input, never an existing file"
   // Its input, an existing output without --force, a bad option: exit 2, one line,
   // nothing touched.
   for (const char* args :
-       {"reanalyse run.h5 -o run.h5", "reanalyse run.h5 -o re.h5",
+       {"reanalyse run.h5 -o run.h5", "reanalyse run.h5 -o notes.txt",
         "reanalyse run.h5 -o x.h5 --backbone z4", "reanalyse run.h5 -o x.h5 --ns-threshold 0",
         "reanalyse run.h5 -o x.h5 --ns1-window 0.2", "reanalyse nothing.h5 -o x.h5"}) {
     const Outcome bad = run_bijam(args, dir.path, cap.path);
@@ -38,6 +39,9 @@ TEST_CASE("reanalyse a run and a sweep; never its input, never an existing file"
     CHECK_FALSE(fs::exists(dir.path / "x.h5"));
   }
   CHECK(slurp(dir.path / "run.h5") == before);
+  CHECK(slurp(dir.path / "notes.txt") == "mine");
+  // An earlier re-analysis (a bijam run file) is replaced, as every command does.
+  CHECK(run_bijam("reanalyse run.h5 -o re.h5", dir.path, cap.path).status == 0);
   CHECK(run_bijam("reanalyse run.h5 -o re.h5 --force", dir.path, cap.path).status == 0);
 
   // A sweep: every stored run re-analysed, the table rebuilt, the grid text annotated.

@@ -2,6 +2,7 @@
 // re-simulating: against runs made with those definitions from the start.
 #include "backbone/reanalysis.hpp"
 #include "fire/fire_backend.hpp"
+#include "io/run_record.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
 
@@ -61,6 +62,17 @@ TEST_CASE("a run made under Z >= 4, re-analysed under the pruned rule, matches a
         Approx(pruned.state_j1->observables.n_large).margin(1e-12));
   CHECK(re.state_j1->observables.n_small ==
         Approx(pruned.state_j1->observables.n_small).margin(1e-12));
+  // A transition re-located onto a trace point has no full state: its summary reads
+  // the trace and leaves out what needs the disks (the isostaticity count).
+  {
+    ReanalysisChoice moved = to_pruned;
+    moved.ns_of_all = true;
+    const RunResult other = reanalyse_run(paper, moved);
+    const Summary sum = run_summary(other);
+    for (const auto& [key, value] : sum)
+      if (key == "backbone_disks2" && other.transitions.count == 2 && !other.state_j2)
+        CHECK_FALSE(value.has_value());
+  }
   const ParameterValue* rule = re.parameters.find("backbone_rule");
   REQUIRE(rule);
   CHECK(std::get<std::string>(*rule) == "pruned");
