@@ -88,8 +88,9 @@ bijam_library(io bijam_backbone)
 # hdf5.h is included by io's own sources only (hdf5_file.hpp keeps it out).
 target_link_libraries(bijam_io PRIVATE hdf5::hdf5)
 target_compile_definitions(bijam_io PRIVATE H5_USE_110_API)
-bijam_library(fire bijam_backbone NLopt::nlopt)
-bijam_library(dem bijam_backbone)
+bijam_library(protocol bijam_backbone)
+bijam_library(fire bijam_protocol bijam_backbone NLopt::nlopt)
+bijam_library(dem bijam_protocol bijam_backbone)
 bijam_library(sweeps bijam_io bijam_fire bijam_dem tomlplusplus::tomlplusplus
               nlohmann_json::nlohmann_json)
 bijam_library(compare bijam_sweeps bijam_io GSL::gsl)

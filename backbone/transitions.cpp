@@ -34,6 +34,10 @@ bool small_disks_joined(const StateObservables& s, const LocatorOptions& opt) {
   return small_fraction_for_threshold(s, opt) >= opt.ns_threshold;
 }
 
+std::array<bool, 2> transition_flags(const StateObservables& s, const LocatorOptions& opt) {
+  return {is_rigid(s, opt), small_disks_joined(s, opt)};
+}
+
 namespace {
 
 // The first position from which `persistence` consecutive states all fail

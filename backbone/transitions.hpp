@@ -3,6 +3,7 @@
 #include "backbone/trace.hpp"
 #include "packing/name_table.hpp"
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -81,6 +82,10 @@ bool is_rigid(const StateObservables& s, const LocatorOptions& opt);
 double small_fraction_for_threshold(const StateObservables& s, const LocatorOptions& opt);
 // n_S at or above n_S*: the other flag the locator reads from each state.
 bool small_disks_joined(const StateObservables& s, const LocatorOptions& opt);
+// Everything locate_transitions reads of one state (rigid, small disks joined):
+// each transition sits on a state whose neighbour along the trace differs from it
+// in these, or on an end of the trace.
+std::array<bool, 2> transition_flags(const StateObservables& s, const LocatorOptions& opt);
 
 // Locates phi_J1 and phi_J2 on a trace (any order of states; read from high phi
 // down, as along a decompression): phi_J1 is the lowest phi of the rigid stretch

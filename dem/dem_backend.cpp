@@ -8,10 +8,9 @@
 #include "dem/dem_units.hpp"
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
+#include "protocol/protocol_run.hpp"
 
 #include <algorithm>
-#include <array>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -22,72 +21,6 @@ namespace {
 bool finite_in(double x, double lo, double hi) {
   return std::isfinite(x) && x >= lo && x <= hi;
 }
-
-// One branch (stage III or IV) as it is sampled, keeping the positions of the
-// samples a transition can sit on. The locator puts phi_J1 (phi_J2) on the last
-// sample before its rigidity (small-disks-joined) flag first fails for good, read
-// down the branch, so every such sample is one whose successor differs from it in
-// one of those flags, or the last one; keeping exactly those (and their
-// successors) lets the full states be captured afterwards without storing every
-// sample. The flags are the locator's own functions, so the two cannot disagree.
-class BranchRecorder {
-public:
-  BranchRecorder(std::string branch, const LocatorOptions& loc, bool keep)
-      : loc_(loc), keep_(keep) {
-    trace.branch = std::move(branch);
-  }
-
-  struct Snapshot {
-    std::size_t index;
-    std::vector<double> pos;
-    double box;
-    double kinetic;
-  };
-
-  void add(const StateObservables& s, const DemSystem& sys) {
-    const std::size_t index = trace.states.size();
-    trace.states.push_back(s);
-    if (!keep_)
-      return;
-    const std::array<bool, 2> flags{is_rigid(s, loc_), small_disks_joined(s, loc_)};
-    if (index == 0 || flags != prev_flags_) {
-      if (index > 0)
-        keep(prev_);
-      keep({index, sys.packing().pos, sys.packing().box, sys.kinetic_energy()});
-    }
-    prev_flags_ = flags;
-    prev_.index = index;
-    prev_.pos.assign(sys.packing().pos.begin(), sys.packing().pos.end());
-    prev_.box = sys.packing().box;
-    prev_.kinetic = sys.kinetic_energy();
-  }
-
-  void finish() {
-    if (keep_ && !trace.states.empty())
-      keep(prev_);
-  }
-
-  const Snapshot* find(std::size_t index) const {
-    for (const auto& s : kept_)
-      if (s.index == index)
-        return &s;
-    return nullptr;
-  }
-
-  Trace trace;
-
-private:
-  void keep(const Snapshot& s) {
-    if (!find(s.index))
-      kept_.push_back(s);
-  }
-
-  LocatorOptions loc_;
-  bool keep_;
-  std::array<bool, 2> prev_flags_{};
-  Snapshot prev_{};
-  std::vector<Snapshot> kept_;
-};
 
 struct StageRecord {
   const char* name;
@@ -110,10 +43,7 @@ double dem_default_pressure_threshold(const ContactLaw& law) {
 }
 
 void check_dem_settings(const RunRequest& r, const DemSettings& s) {
-  if (!(r.phi_init > 0.0 && r.phi_init < r.phi0 && r.phi0 < r.phi_max && r.phi_max < 1.0))
-    throw InputError(fmt::format("packing fractions must satisfy 0 < phi_init < phi0 < phi_max < 1 "
-                                 "(got {}, {}, {})",
-                                 r.phi_init, r.phi0, r.phi_max));
+  check_phi_order(r);
   // A peak rate of 0.1 / t_c moves the box by a tenth of its size per collision:
   // nothing at or above that is a compression the contacts can follow.
   if (!finite_in(s.rate, 1e-300, 0.1) || s.rate <= 0.0)
@@ -162,26 +92,12 @@ void check_dem_settings(const RunRequest& r, const DemSettings& s) {
 
 RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   check_dem_settings(request, settings);
-  const auto wall_start = std::chrono::steady_clock::now();
   const ContactLaw& law = request.contact;
-  auto say = [&](const std::string& line) {
-    if (request.progress)
-      request.progress(line);
-  };
-
-  Packing packing = request.initial
-                        ? *request.initial
-                        : random_packing(request.composition, request.phi_init, request.seed);
-  if (request.initial)
-    packing.set_phi(request.phi_init);
+  ProtocolRun run(request, "dem");
+  auto say = [&](const std::string& line) { run.say(line); };
+  Packing& packing = run.packing;
   const std::size_t n = packing.size();
-  const double skin = request.skin > 0.0 ? request.skin : default_skin(packing);
-  // Fail on a box too small for the densest state before any work is done.
-  {
-    Packing densest = packing;
-    densest.set_phi(request.phi_max);
-    NeighbourList(skin).build(densest);
-  }
+  const double skin = run.skin;
 
   const DemTimescales ts = dem_timescales(law, packing, settings.reference_strain);
   const double tc = ts.t_c;
@@ -281,7 +197,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   }
 
   // (III) and (IV): cosine ramps sampled every sample_dphi.
-  auto branch = [&](const char* stage, BranchRecorder& rec, double l_from, double l_to,
+  auto branch = [&](const char* stage, RecordedBranch& rec, double l_from, double l_to,
                     double rate) {
     begin_stage(stage, background);
     CosineRamp ramp = ramp_at_peak_rate(l_from, l_to, l0, rate / tc, 0.0);
@@ -293,14 +209,14 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     std::size_t next = 1;
     double next_report = 0.05;
     if (rec.trace.states.empty())
-      rec.add(observe(), sys);
+      rec.add(observe(), sys.packing(), sys.kinetic_energy());
     std::size_t done = 0;
     sys.advance(steps, ramp, [&] {
       ++done;
       const double phi = sys.phi();
       const double progressed = sign * (phi - phi_from);
       if (progressed >= static_cast<double>(next) * dphi * (1.0 - 1e-12) || done == steps) {
-        rec.add(observe(), sys);
+        rec.add(observe(), sys.packing(), sys.kinetic_energy());
         while (static_cast<double>(next) * dphi * (1.0 - 1e-12) <= progressed)
           ++next;
       }
@@ -315,33 +231,18 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     end_stage(steps, t_begin);
   };
 
-  BranchRecorder compression("compression", loc, false);
-  branch("III", compression, l0, l_max, settings.rate);
-  BranchRecorder decompression("decompression", loc, true);
-  decompression.add(compression.trace.states.back(), sys);
+  // Stage III's configurations are not needed: the transitions are read on IV.
+  std::vector<RecordedBranch> branches;
+  branches.reserve(2);
+  branches.push_back(RecordedBranch::trace_only("compression"));
+  branch("III", branches[0], l0, l_max, settings.rate);
+  branches.emplace_back("decompression", loc);
+  RecordedBranch& decompression = branches[1];
+  decompression.add(branches[0].trace.states.back(), sys.packing(), sys.kinetic_energy());
   branch("IV", decompression, l_max, l0, settings.rate / settings.decompression_ratio);
-  decompression.finish();
 
-  RunResult out;
-  out.backend = "dem";
-  out.contact = contact_law_name(law);
-  out.seed = request.seed;
-  out.composition = request.composition;
-  out.transitions = locate_transitions(decompression.trace, loc);
-  auto capture = [&](std::size_t index) -> std::optional<FullState> {
-    const auto* snap = decompression.find(index);
-    if (!snap) {
-      out.warnings.push_back(fmt::format("no stored configuration for sample {}", index));
-      return std::nullopt;
-    }
-    Packing p = sys.packing();
-    p.pos = snap->pos;
-    p.box = snap->box;
-    p.wrap();
-    NeighbourList list(skin);
-    list.build(p);
-    return capture_state(p, list, law, request.network, snap->kinetic);
-  };
+  RunResult& out = run.result();
+  run.locate(decompression.trace, loc);
   // Below phi_J1 the disks still collide, and those collisions carry an elastic
   // pressure of their own, which grows with the kinetic energy the run leaves in
   // them (faster rates, weaker damping). phi_J1 is read where the rigid cluster
@@ -368,16 +269,19 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
           "lower rate or the overdamped regime",
           p_j1, gas_pressure));
   }
-  if (out.transitions.count > 0)
-    out.state_j1 = capture(out.transitions.index_j1);
-  if (out.transitions.index_j2)
-    out.state_j2 = capture(*out.transitions.index_j2);
+  Packing placed = sys.packing();
+  run.capture(branches, {1, 1}, [&](const RecordedBranch& b, std::size_t index) -> const Packing* {
+    if (!b.kept(index))
+      return nullptr;
+    placed.pos = b.positions[index];
+    placed.box = b.boxes[index];
+    placed.wrap();
+    return &placed;
+  });
 
+  run.record_header();
   Parameters& p = out.parameters;
-  p.set("backend", std::string("dem"));
-  p.set("contact", out.contact);
   const ContactLawInfo law_info = contact_law_info(law);
-  p.set(law_info.constant_name, law_info.constant);
   record_request_parameters(p, request);
   p.set("units", std::string("d_L = 1, m_L = 1, law constant = 1; times in t_c"));
   p.set("rate", settings.rate);
@@ -423,8 +327,6 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("neighbour_rebuilds", static_cast<std::int64_t>(sys.neighbours().builds()));
   p.set("relaxed", relaxed);
 
-  out.traces.push_back(std::move(compression.trace));
-  out.traces.push_back(std::move(decompression.trace));
   out.steps = sys.steps();
   out.force_evaluations = sys.steps() + 1;
   out.converged = relaxed;
@@ -432,11 +334,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     out.warnings.push_back(fmt::format(
         "stage II did not bring the kinetic energy per disk below {:.3g} within {:.3g} t_c",
         settings.relax_kinetic_threshold, settings.relax_max_time));
-  if (out.transitions.count == 0)
-    out.warnings.push_back("the packing never jammed on the decompression branch");
-  out.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return out;
+  return run.finish(branches);
 }
 
 } // namespace bijam

@@ -5,10 +5,9 @@
 #include "fire/response_curve.hpp"
 #include "fire/second_transition.hpp"
 #include "packing/error.hpp"
-#include "packing/initial_configuration.hpp"
+#include "protocol/protocol_run.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -21,10 +20,7 @@ namespace {
 constexpr double unjammed_floor_fraction = 0.5;
 
 void check_settings(const RunRequest& r, const FireSettings& s) {
-  if (!(r.phi_init > 0.0 && r.phi_init < r.phi0 && r.phi0 < r.phi_max && r.phi_max < 1.0))
-    throw InputError(fmt::format("packing fractions must satisfy 0 < phi_init < phi0 < phi_max < 1 "
-                                 "(got {}, {}, {})",
-                                 r.phi_init, r.phi0, r.phi_max));
+  check_phi_order(r);
   if (!(s.phi_step > 0.0 && s.phi_step <= r.phi_max - r.phi0))
     throw InputError(
         fmt::format("phi step = {} must be positive and at most phi_max - phi0", s.phi_step));
@@ -44,14 +40,10 @@ void check_settings(const RunRequest& r, const FireSettings& s) {
         fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
 }
 
-void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& s,
-                       const ContactLaw& law, double skin) {
-  Parameters& p = out.parameters;
-  p.set("backend", std::string("fire"));
-  p.set("protocol", std::string(fire_protocol_name(s.protocol)));
-  p.set("contact", out.contact);
-  const ContactLawInfo info = contact_law_info(law);
-  p.set(info.constant_name, info.constant);
+void record_parameters(ProtocolRun& run, const FireSettings& s) {
+  const RunRequest& r = run.request();
+  run.record_header({{"protocol", std::string(fire_protocol_name(s.protocol))}});
+  Parameters& p = run.result().parameters;
   p.set("minimiser", s.minimiser);
   p.set("decompression_minimiser",
         s.decompression_minimiser.empty() ? s.minimiser : s.decompression_minimiser);
@@ -74,7 +66,7 @@ void record_parameters(RunResult& out, const RunRequest& r, const FireSettings& 
         std::max(s.minimisation.energy_floor_per_particle,
                  unjammed_floor_fraction * r.locator.energy_threshold));
   p.set("max_iterations", static_cast<std::int64_t>(s.minimisation.max_iterations));
-  p.set("skin", skin);
+  p.set("skin", run.skin);
   p.set("rigidity_criterion", std::string("energy"));
   p.set("energy_threshold", r.locator.energy_threshold);
 }
@@ -91,41 +83,23 @@ FireProtocol fire_protocol_from_name(const std::string& name) {
 
 RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   check_settings(request, settings);
-  const auto start = std::chrono::steady_clock::now();
   const ContactLaw& law = request.contact;
   auto minimiser = make_minimiser(settings.minimiser);
   auto decompression_minimiser = settings.decompression_minimiser.empty()
                                      ? nullptr
                                      : make_minimiser(settings.decompression_minimiser);
 
-  Packing packing = request.initial
-                        ? *request.initial
-                        : random_packing(request.composition, request.phi_init, request.seed);
-  if (request.initial)
-    packing.set_phi(request.phi_init);
-  const double skin = request.skin > 0.0 ? request.skin : default_skin(packing);
-  // Fail on a box too small for the densest state before any work is done.
-  {
-    Packing densest = packing;
-    densest.set_phi(request.phi_max);
-    NeighbourList(skin).build(densest);
-  }
-
-  RunResult out;
-  out.backend = "fire";
-  out.contact = contact_law_name(law);
+  ProtocolRun run(request, "fire");
+  Packing& packing = run.packing;
+  const double skin = run.skin;
+  RunResult& out = run.result();
   out.minimiser = minimiser->name();
-  out.seed = request.seed;
-  out.composition = request.composition;
-  record_parameters(out, request, settings, law, skin);
+  record_parameters(run, settings);
 
   LocatorOptions locator = request.locator;
   locator.criterion = RigidityCriterion::Energy;
   auto rigid = [&](const StateObservables& s) { return is_rigid(s, locator); };
-  auto say = [&](const std::string& line) {
-    if (request.progress)
-      request.progress(line);
-  };
+  auto say = [&](const std::string& line) { run.say(line); };
 
   // A descent whose energy has fallen below the rigidity threshold ends below it
   // whatever it does next, so the state is unjammed and minimisation stops there:
@@ -149,7 +123,7 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
   if (settings.protocol == FireProtocol::Quench) {
     // Uniform random positions rescaled affinely are uniform random at phi0: the
     // infinite-temperature quench of O'Hern et al., minimised where it starts.
-    RecordedBranch walk{Trace{"quench", {}}, {}, {}};
+    RecordedBranch walk("quench");
     walk.add(driver.relax_at(request.phi0), packing);
     QuenchSteps qs;
     qs.first_step = settings.quench_step;
@@ -171,7 +145,7 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
     if (bracket.bracketed && settings.quench_second_transition) {
       // The second transition: quasi-static compression of the J1 state to phi_max,
       // then the decompression protocol's n_S rule and bisection on that branch.
-      RecordedBranch up{Trace{"compression", {}}, {}, {}};
+      RecordedBranch up("compression");
       driver.restore(branches[0], out.transitions.index_j1);
       up.add(branches[0].trace.states[out.transitions.index_j1], packing);
       const double phi_j1_state = branches[0].trace.states[out.transitions.index_j1].phi;
@@ -196,7 +170,7 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
     driver.relax_at(request.phi_init);
     const StateObservables start_state = driver.relax_at(request.phi0);
 
-    RecordedBranch compression{Trace{"compression", {}}, {}, {}};
+    RecordedBranch compression("compression");
     compression.add(start_state, packing);
     const double step = settings.phi_step;
     const auto steps = static_cast<int>(std::ceil((request.phi_max - request.phi0) / step - 1e-9));
@@ -210,7 +184,7 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
 
     if (decompression_minimiser)
       driver.use_minimiser(std::move(decompression_minimiser));
-    RecordedBranch decompression{Trace{"decompression", {}}, {}, {}};
+    RecordedBranch decompression("decompression");
     decompression.add(compression.trace.states.back(), packing);
     for (int k = steps - 1; k >= 0; --k) {
       const double phi = request.phi0 + k * step;
@@ -236,26 +210,17 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
     if (request.composition.n_small > 0)
       refine_second_transition(driver, decompression, locator, settings.j2_resolution, say);
 
-    out.transitions = locate_transitions(decompression.trace, locator);
+    run.locate(decompression.trace, locator);
     branches.push_back(std::move(compression));
     branches.push_back(std::move(decompression));
     branch_j1 = branch_j2 = 1;
-    if (out.transitions.count == 0)
-      out.warnings.push_back("the packing never jammed on the decompression branch");
   }
 
-  auto capture = [&](const RecordedBranch& branch, std::size_t index) {
-    driver.restore(branch, index);
-    NeighbourList list(skin);
-    list.build(packing);
-    FullState s = capture_state(packing, list, law, request.network);
-    s.observables.converged = branch.trace.states[index].converged;
-    return s;
-  };
-  if (out.transitions.count > 0)
-    out.state_j1 = capture(branches[branch_j1], out.transitions.index_j1);
-  if (out.transitions.index_j2)
-    out.state_j2 = capture(branches[branch_j2], *out.transitions.index_j2);
+  run.capture(branches, {branch_j1, branch_j2},
+              [&](const RecordedBranch& branch, std::size_t index) -> const Packing* {
+                driver.restore(branch, index);
+                return &packing;
+              });
 
   std::vector<Trace> responses;
   if (settings.above_points > 0) {
@@ -272,19 +237,15 @@ RunResult run_fire(const RunRequest& request, const FireSettings& settings) {
       responses.push_back(std::move(small));
     }
   }
-  for (RecordedBranch& b : branches)
-    out.traces.push_back(std::move(b.trace));
-  for (Trace& t : responses)
-    out.traces.push_back(std::move(t));
   out.minimisations = driver.minimisations();
   out.force_evaluations = driver.landscape().evaluations();
   out.converged = driver.unconverged() == 0;
-  if (!out.converged)
-    out.warnings.push_back(fmt::format("{} of {} minimisations did not converge",
-                                       driver.unconverged(), driver.minimisations()));
-  out.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  RunResult result = run.finish(branches, std::move(responses));
+  // After finish()'s "never jammed", as before the skeleton.
+  if (!result.converged)
+    result.warnings.push_back(fmt::format("{} of {} minimisations did not converge",
+                                          driver.unconverged(), driver.minimisations()));
+  return result;
 }
 
 } // namespace bijam

@@ -5,12 +5,6 @@
 
 namespace bijam {
 
-void RecordedBranch::add(const StateObservables& s, const Packing& p) {
-  trace.states.push_back(s);
-  positions.push_back(p.pos);
-  boxes.push_back(p.box);
-}
-
 QuasiStaticDriver::QuasiStaticDriver(Packing& packing, const ContactLaw& law, double skin,
                                      std::unique_ptr<Minimiser> minimiser,
                                      MinimiserSettings settings, NetworkOptions network,

@@ -6,6 +6,7 @@
 #include "backbone/transitions.hpp"
 #include "fire/minimiser.hpp"
 #include "packing/energy_landscape.hpp"
+#include "protocol/recorded_branch.hpp"
 
 #include <cstddef>
 #include <functional>
@@ -14,18 +15,9 @@
 
 namespace bijam {
 
-// A trace whose every state also keeps the positions it was measured at, so a
-// bisection can restart from the nearest jammed state and a transition state can
-// be stored in full.
-struct RecordedBranch {
-  Trace trace;
-  std::vector<std::vector<double>> positions;
-  std::vector<double> boxes;
-
-  void add(const StateObservables& s, const Packing& p);
-};
-
 // Affine steps in phi, each followed by an energy minimisation, on one packing.
+// Its branches keep every configuration (RecordedBranch(name)), so a bisection
+// can restart from the nearest jammed state.
 class QuasiStaticDriver {
 public:
   QuasiStaticDriver(Packing& packing, const ContactLaw& law, double skin,
