@@ -35,6 +35,8 @@ struct StateObservables {
   double z4_n_large_of_all = 0.0, z4_n_small_of_all = 0.0;
   std::size_t contacts = 0; // N_c, contacts above the floor
   bool converged = true;    // the minimiser (or integrator) reached its criterion
+  // Added by a bisection refining a transition, after the branch's regular steps.
+  bool bisection = false;
 };
 
 // The backbone fractions of one state under one rule.

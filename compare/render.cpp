@@ -237,8 +237,8 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
     // Bisections append their states after the branch's regular steps.
     std::stable_sort(states.begin(), states.end(),
                      [](const auto* a, const auto* b) { return a->phi < b->phi; });
-    d += fmt::format("# block {}: {}\n# phi n_L n_S n_L_of_all n_S_of_all pressure "
-                     "energy_per_particle z_mean\n",
+    d += fmt::format("# block {}: {}\n# phi n_L n_S n_L_of_all n_S_of_all P "
+                     "E Z\n",
                      blocks.size(), t.branch);
     for (const StateObservables* st : states)
       d += fmt::format("{} {} {} {} {} {} {} {}\n", number(st->phi), number(st->n_large),

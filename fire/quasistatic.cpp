@@ -82,7 +82,8 @@ std::size_t QuasiStaticDriver::bisect(RecordedBranch& branch, std::size_t upper,
   while (branch.trace.states[best].phi - lo > resolution) {
     const double mid = 0.5 * (branch.trace.states[best].phi + lo);
     restore(branch, best);
-    const StateObservables s = relax_at(mid);
+    StateObservables s = relax_at(mid);
+    s.bisection = true;
     branch.add(s, *packing_);
     if (holds(s))
       best = branch.trace.states.size() - 1;

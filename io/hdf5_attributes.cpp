@@ -61,10 +61,15 @@ OpenAttribute open_attribute(hid_t loc, const std::string& where, std::string_vi
 
 } // namespace
 
-void Group::set_string(std::string_view name, std::string_view value) {
+void detail::write_string_attribute(hid_t loc, const std::string& where, std::string_view name,
+                                    std::string_view value) {
   const std::string v(value);
   Handle t = fixed_utf8_type(v.size() + 1);
-  write_attribute(id(), path_, name, t.get(), t.get(), v.c_str());
+  write_attribute(loc, where, name, t.get(), t.get(), v.c_str());
+}
+
+void Group::set_string(std::string_view name, std::string_view value) {
+  write_string_attribute(id(), path_, name, value);
 }
 
 void Group::set_double(std::string_view name, double value) {

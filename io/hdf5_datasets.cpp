@@ -17,7 +17,7 @@ namespace {
 
 void write_dataset(hid_t loc, const std::string& where, std::string_view name, int rank,
                    const hsize_t* dims, hid_t file_type, hid_t mem_type, const void* data,
-                   bool empty) {
+                   bool empty, const Doc& doc) {
   const std::string n = z(name);
   const std::string what = "cannot write dataset " + join(where, n);
   Handle space = simple_space(rank, dims);
@@ -27,6 +27,10 @@ void write_dataset(hid_t loc, const std::string& where, std::string_view name, i
             H5Dclose);
   if (!empty)
     check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
+  if (!doc.units.empty() || !doc.description.empty()) {
+    write_string_attribute(ds.get(), join(where, n), "units", doc.units);
+    write_string_attribute(ds.get(), join(where, n), "description", doc.description);
+  }
   ds.close(what);
 }
 
@@ -84,25 +88,28 @@ std::vector<T> read_numbers(hid_t loc, const std::string& where, std::string_vie
 
 } // namespace
 
-void Group::write_doubles(std::string_view name, const std::vector<double>& v) {
+void Group::write_doubles(std::string_view name, const std::vector<double>& v, const Doc& doc) {
   const hsize_t dims[1] = {v.size()};
   write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, v.data(),
-                v.empty());
+                v.empty(), doc);
 }
 
-void Group::write_int64s(std::string_view name, const std::vector<std::int64_t>& v) {
+void Group::write_int64s(std::string_view name, const std::vector<std::int64_t>& v,
+                         const Doc& doc) {
   const hsize_t dims[1] = {v.size()};
-  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_INT64, H5T_NATIVE_INT64, v.data(),
-                v.empty());
+  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_INT64, H5T_NATIVE_INT64, v.data(), v.empty(),
+                doc);
 }
 
-void Group::write_uint8s(std::string_view name, const std::vector<std::uint8_t>& v) {
+void Group::write_uint8s(std::string_view name, const std::vector<std::uint8_t>& v,
+                         const Doc& doc) {
   const hsize_t dims[1] = {v.size()};
-  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_UINT8, H5T_NATIVE_UINT8, v.data(),
-                v.empty());
+  write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_UINT8, H5T_NATIVE_UINT8, v.data(), v.empty(),
+                doc);
 }
 
-void Group::write_strings(std::string_view name, const std::vector<std::string>& v) {
+void Group::write_strings(std::string_view name, const std::vector<std::string>& v,
+                          const Doc& doc) {
   std::size_t width = 1;
   for (const auto& s : v)
     width = std::max(width, s.size() + 1);
@@ -111,23 +118,24 @@ void Group::write_strings(std::string_view name, const std::vector<std::string>&
     std::memcpy(packed.data() + k * width, v[k].data(), v[k].size());
   Handle t = fixed_utf8_type(width);
   const hsize_t dims[1] = {v.size()};
-  write_dataset(id(), path_, name, 1, dims, t.get(), t.get(), packed.data(), v.empty());
+  write_dataset(id(), path_, name, 1, dims, t.get(), t.get(), packed.data(), v.empty(), doc);
 }
 
-void Group::write_uint64s(std::string_view name, const std::vector<std::uint64_t>& v) {
+void Group::write_uint64s(std::string_view name, const std::vector<std::uint64_t>& v,
+                          const Doc& doc) {
   const hsize_t dims[1] = {v.size()};
   write_dataset(id(), path_, name, 1, dims, H5T_NATIVE_UINT64, H5T_NATIVE_UINT64, v.data(),
-                v.empty());
+                v.empty(), doc);
 }
 
 void Group::write_matrix(std::string_view name, const std::vector<double>& data, std::size_t rows,
-                         std::size_t cols) {
+                         std::size_t cols, const Doc& doc) {
   if (data.size() != rows * cols)
     throw Error("cannot write dataset " + join(path_, name) + ": " + std::to_string(data.size()) +
                 " values do not fill " + std::to_string(rows) + " x " + std::to_string(cols));
   const hsize_t dims[2] = {rows, cols};
   write_dataset(id(), path_, name, 2, dims, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, data.data(),
-                data.empty());
+                data.empty(), doc);
 }
 
 std::vector<double> Group::read_doubles(std::string_view name) const {

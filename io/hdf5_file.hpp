@@ -49,6 +49,13 @@ private:
 
 enum class AttributeKind { Bool, Int64, UInt64, Double, String, Other };
 
+// What a dataset holds, written as its string attributes `units` and `description`
+// (none when both are empty), so a file read without bijam's sources explains itself.
+struct Doc {
+  std::string_view units;
+  std::string_view description;
+};
+
 struct Matrix {
   std::size_t rows = 0, cols = 0;
   std::vector<double> data; // row-major
@@ -91,13 +98,14 @@ public:
   bool get_bool(std::string_view name) const;
 
   // Datasets. 1-D of any length (zero included); a matrix is rows x cols, row-major.
-  void write_doubles(std::string_view name, const std::vector<double>& v);
-  void write_int64s(std::string_view name, const std::vector<std::int64_t>& v);
-  void write_uint64s(std::string_view name, const std::vector<std::uint64_t>& v);
-  void write_uint8s(std::string_view name, const std::vector<std::uint8_t>& v);
-  void write_strings(std::string_view name, const std::vector<std::string>& v);
+  void write_doubles(std::string_view name, const std::vector<double>& v, const Doc& doc = {});
+  void write_int64s(std::string_view name, const std::vector<std::int64_t>& v, const Doc& doc = {});
+  void write_uint64s(std::string_view name, const std::vector<std::uint64_t>& v,
+                     const Doc& doc = {});
+  void write_uint8s(std::string_view name, const std::vector<std::uint8_t>& v, const Doc& doc = {});
+  void write_strings(std::string_view name, const std::vector<std::string>& v, const Doc& doc = {});
   void write_matrix(std::string_view name, const std::vector<double>& data, std::size_t rows,
-                    std::size_t cols);
+                    std::size_t cols, const Doc& doc = {});
 
   std::vector<double> read_doubles(std::string_view name) const;
   std::vector<std::int64_t> read_int64s(std::string_view name) const;

@@ -34,6 +34,10 @@ Handle fixed_utf8_type(std::size_t bytes);
 // Throws Error unless `count` values of `type` can be stored in the file that
 // holds `loc`: a damaged dataspace must not make a reader allocate terabytes.
 void check_fits_file(hid_t loc, hid_t type, std::size_t count, const std::string& what);
+// A scalar fixed-length UTF-8 attribute `name` on the object `loc` (a group or a
+// dataset), replacing one of that name.
+void write_string_attribute(hid_t loc, const std::string& where, std::string_view name,
+                            std::string_view value);
 // An 8-bit enum {FALSE = 0, TRUE = 1}, the type h5py reads as numpy.bool_.
 Handle bool_type();
 Handle scalar_space();

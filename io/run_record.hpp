@@ -10,7 +10,8 @@
 
 namespace bijam {
 
-// The layout of a bijam result file, schema 1 (all names as written):
+// The layout of a bijam result file, schema 3 (all names as written). Every
+// dataset carries string attributes `units` and `description`.
 //
 //   /                 attributes: program = "bijam", version, schema_version, backend,
 //                     contact, minimiser ("" for dem), seed, delta, xs_requested, xs, fn,
@@ -22,16 +23,25 @@ namespace bijam {
 //   /result           the flat summary (run_summary below) as attributes, null ones left
 //                     out: what a reader wants first; derived, never read back
 //   /traces/<branch>  one group per trace in order, one column dataset per
-//                     StateObservables field (phi, pressure, ..., contacts, converged)
-//   /states/J1, J2    present when captured: datasets positions (N x 2), radii,
-//                     species (0 large, 1 small), z, class (0 rattler, 1 marginal,
-//                     2 backbone); attributes box and every StateObservables field
+//                     StateObservables field under the summary's names without the
+//                     transition number (phi, P, E, K, Z, Z_backbone, n_L, n_S,
+//                     n_L_of_all, n_S_of_all, alpha, alpha_max, rattlers, the per-rule
+//                     pruned_* and z4_* fractions), contacts, converged and bisection
+//                     (1 for a state a bisection appended after the regular steps)
+//   /states/J1, J2    present when captured: datasets positions (N x 2, not wrapped
+//                     into the box), radii, species (0 large, 1 small), coordination
+//                     (per-disk Z), class (0 rattler, 1 marginal, 2 backbone);
+//                     attributes box and every StateObservables field
 //   /warnings         1-D string dataset
 inline constexpr const char* result_program = "bijam";
 // Schema 2 added the per-rule backbone fractions to traces and states and n_S1_window
 // to /transitions; schema 1 files are read with those as NaN (so a re-analysis under
 // a rule they lack says it cannot, instead of inventing fractions).
-inline constexpr std::int64_t result_schema = 2;
+// Schema 3 renamed the trace columns and state attributes to the summary's names
+// (pressure -> P, n_large -> n_L, mean_overlap -> alpha, ...), the per-disk z to
+// coordination, and added the traces' bisection flag; older files are read under
+// their own names, their states all flagged regular.
+inline constexpr std::int64_t result_schema = 3;
 inline constexpr std::int64_t oldest_readable_schema = 1;
 
 void write_run(hdf5::Group& root, const RunResult& result);
@@ -61,9 +71,9 @@ using Summary = std::vector<std::pair<std::string, SummaryValue>>;
 //   n_Lk, n_Sk (per-species backbone fractions), n_Lk_of_all, n_Sk_of_all (over N),
 //   alphak (mean overlap / d_L), Zk (mean Z over all disks), Zk_backbone, Pk (pressure),
 //   Ek (energy per disk), rattlersk (rattler fraction), backbone_disksk (N'),
-//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (2 N' - 1); after the k = 1 block
-//   n_S1_window (n_S at phi_J1 as the second-transition rule read it);
-//   then wall_s, force_evaluations, minimisations, steps, warnings (joined by "; ").
+//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (2 N' - 1); after the k
+//   = 1 block n_S1_window (n_S at phi_J1 as the second-transition rule read it); then wall_s,
+//   force_evaluations, minimisations, steps, warnings (joined by "; ").
 Summary run_summary(const RunResult& result);
 
 } // namespace bijam

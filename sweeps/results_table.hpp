@@ -34,6 +34,8 @@ enum class ColumnKind { Int, UInt, Double, Text }; // UInt: seeds, all 64 bits
 struct Column {
   const char* name;
   ColumnKind kind;
+  const char* units;       // the dataset's `units` attribute
+  const char* description; // and its `description`
 };
 const std::vector<Column>& table_columns();
 

@@ -55,6 +55,7 @@ StateObservables observables(double seed) {
   s.rattler_fraction = 0.031 * seed;
   s.contacts = static_cast<std::size_t>(1000 + seed * 10);
   s.converged = static_cast<int>(seed) % 2 == 0;
+  s.bisection = static_cast<int>(seed) % 3 == 0;
   return s;
 }
 
@@ -136,6 +137,7 @@ void require_equal(const StateObservables& a, const StateObservables& b) {
   CHECK(a.rattler_fraction == b.rattler_fraction);
   CHECK(a.contacts == b.contacts);
   CHECK(a.converged == b.converged);
+  CHECK(a.bisection == b.bisection);
 }
 
 void require_equal(const FullState& a, const FullState& b) {
@@ -225,6 +227,38 @@ TEST_CASE("a run result survives a round trip through its HDF5 file exactly", "[
     CHECK(pos.rows == 10);
     CHECK(pos.cols == 2);
   }
+}
+
+TEST_CASE("a schema 2 file is read under its own names", "[run_record]") {
+  // Written by bijam before schema 3 renamed the observables (delta 0.3, X_S 0.2,
+  // N = 32, seed 1, --above-points 3).
+  const std::string old = std::string(BIJAM_SOURCE_DIR) + "/tests/data/schema2_run.h5";
+  const hdf5::File f = hdf5::File::open(old);
+  REQUIRE(f.get_int64("schema_version") == 2);
+  const RunResult r = read_run_file(old);
+  REQUIRE(r.state_j1);
+  const hdf5::Group j1 = f.open_group("states").open_group("J1");
+  CHECK(r.state_j1->observables.pressure == j1.get_double("pressure"));
+  CHECK(r.state_j1->observables.mean_overlap == j1.get_double("mean_overlap"));
+  const std::vector<std::int64_t> z = j1.read_int64s("z");
+  REQUIRE(r.state_j1->z.size() == z.size());
+  for (std::size_t k = 0; k < z.size(); ++k)
+    CHECK(r.state_j1->z[k] == z[k]);
+  const Trace* d = r.trace("decompression");
+  REQUIRE(d);
+  const hdf5::Group column = f.open_group("traces").open_group("decompression");
+  const std::vector<double> n_small = column.read_doubles("n_small");
+  REQUIRE(d->states.size() == n_small.size());
+  for (std::size_t k = 0; k < n_small.size(); ++k) {
+    CHECK(d->states[k].n_small == n_small[k]);
+    CHECK_FALSE(d->states[k].bisection); // not recorded before schema 3
+  }
+  // The summary is recomputed from what was read: the same as the file's /result.
+  const hdf5::Group result = f.open_group("result");
+  for (const auto& [key, value] : run_summary(r))
+    if (value && std::holds_alternative<double>(*value) && result.has_attribute(key) &&
+        key != "wall_s")
+      CHECK(std::get<double>(*value) == result.get_double(key));
 }
 
 TEST_CASE("a result with one transition and no states keeps phi_J2 absent", "[run_record]") {

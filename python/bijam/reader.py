@@ -27,6 +27,39 @@ def _attributes(obj):
     return {k: _value(v) for k, v in obj.attrs.items()}
 
 
+# Schema 3 gave the trace columns and state attributes the summary's names (n_L1 in
+# /result is n_L at phi_J1) and the per-disk contact number the configuration
+# formats' name; older files are read under the new names.
+_SCHEMA2_NAMES = {
+    "pressure": "P", "energy_per_particle": "E", "kinetic_per_particle": "K",
+    "z_mean": "Z", "z_backbone": "Z_backbone", "n_large": "n_L", "n_small": "n_S",
+    "n_large_of_all": "n_L_of_all", "n_small_of_all": "n_S_of_all",
+    "mean_overlap": "alpha", "max_overlap": "alpha_max", "rattler_fraction": "rattlers",
+    **{f"{rule}_n_{old}{norm}": f"{rule}_n_{new}{norm}" for rule in ("pruned", "z4")
+       for old, new in (("large", "L"), ("small", "S")) for norm in ("", "_of_all")},
+}
+
+
+def _renamed(name, schema, per_disk=False):
+    if schema >= 3:
+        return name
+    if per_disk and name == "z":
+        return "coordination"
+    return _SCHEMA2_NAMES.get(name, name)
+
+
+def describe(path):
+    """{dataset path: (units, description)} for every dataset of a file."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset):
+                out[name] = (_value(obj.attrs.get("units", b"")),
+                             _value(obj.attrs.get("description", b"")))
+        f.visititems(visit)
+    return out
+
+
 def _column(ds):
     """A 1-D dataset as a numpy array; strings decoded to str."""
     if h5py.check_string_dtype(ds.dtype) is not None:
@@ -43,7 +76,9 @@ class Run:
     parameters: dict  # every parameter the run used
     result: dict  # the summary: phi_J1, phi_J2, n_L1, ... (null ones absent)
     transitions: dict
-    traces: dict = field(default_factory=dict)  # branch -> DataFrame, one row per state
+    # branch -> DataFrame, one row per state; column bisection is 1 for a state a
+    # bisection appended after the regular steps (phi is then not monotonic)
+    traces: dict = field(default_factory=dict)
     states: dict = field(default_factory=dict)  # "J1", "J2" -> DataFrame, one row per disk
     state_attributes: dict = field(default_factory=dict)  # "J1" -> box, phi, ...
     warnings: list = field(default_factory=list)
@@ -57,9 +92,13 @@ def _read_run(group, path):
         result=_attributes(group["result"]) if "result" in group else {},
         transitions=_attributes(group["transitions"]) if "transitions" in group else {},
     )
+    schema = run.attributes.get("schema_version", 3)
     if "traces" in group:
         for branch, g in group["traces"].items():
-            run.traces[branch] = pd.DataFrame({k: _column(d) for k, d in g.items()})
+            trace = pd.DataFrame({_renamed(k, schema): _column(d) for k, d in g.items()})
+            if "bisection" not in trace:  # not flagged before schema 3
+                trace["bisection"] = np.zeros(len(trace), dtype=np.uint8)
+            run.traces[branch] = trace
     if "states" in group:
         for name, g in group["states"].items():
             columns = {}
@@ -68,9 +107,10 @@ def _read_run(group, path):
                 if data.ndim == 2 and data.shape[1] == 2:
                     columns["x"], columns["y"] = data[:, 0], data[:, 1]
                 else:
-                    columns["radius" if k == "radii" else k] = data
+                    columns["radius" if k == "radii" else _renamed(k, schema, True)] = data
             run.states[name] = pd.DataFrame(columns)
-            run.state_attributes[name] = _attributes(g)
+            run.state_attributes[name] = {_renamed(k, schema): v
+                                          for k, v in _attributes(g).items()}
     if "warnings" in group:
         run.warnings = list(_column(group["warnings"]))
     return run

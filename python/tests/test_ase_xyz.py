@@ -37,7 +37,7 @@ class AseTest(unittest.TestCase):
         np.testing.assert_array_equal(atoms.arrays["radius"], disks["radius"])
         # Types 1 (large) and 2 (small), as in the LAMMPS files.
         np.testing.assert_array_equal(atoms.arrays["type"], disks["species"] + 1)
-        np.testing.assert_array_equal(atoms.arrays["coordination"], disks["z"])
+        np.testing.assert_array_equal(atoms.arrays["coordination"], disks["coordination"])
         np.testing.assert_array_equal(atoms.arrays["class"], disks["class"])
         # Positions are wrapped into the box.
         self.assertTrue((atoms.positions[:, :2] >= 0).all())

@@ -68,11 +68,52 @@ class ReaderTest(unittest.TestCase):
         run = bijam.load_run(self.path("run.h5"))
         self.assertIn("decompression", run.traces)
         trace = run.traces["decompression"]
-        for column in ("phi", "n_large", "n_small", "energy_per_particle"):
+        for column in ("phi", "n_L", "n_S", "E", "P", "Z", "alpha", "bisection"):
             self.assertIn(column, trace.columns)
         self.assertGreater(len(trace), 3)
-        # phi_J1 is a state of the decompression branch.
-        self.assertTrue((trace["phi"] == run.result["phi_J1"]).any())
+        # phi_J1 is a state of the decompression branch, with the summary's numbers.
+        at = trace[trace["phi"] == run.result["phi_J1"]]
+        self.assertEqual(len(at), 1)
+        for name in ("n_L", "n_S", "Z", "P", "alpha"):
+            self.assertEqual(at[name].iloc[0], run.result[name + "1"], name)
+
+    def test_bisection_states_are_flagged(self):
+        trace = bijam.load_run(self.path("run.h5")).traces["decompression"]
+        flag = trace["bisection"].to_numpy()
+        self.assertTrue(flag.any())  # phi_J1 is bisected to 1e-5, the steps are 1e-3
+        first = int(flag.argmax())
+        # The regular schedule comes first, in decreasing phi; the bisection after it,
+        # each of its states between two regular ones.
+        self.assertTrue(flag[first:].all())
+        regular = trace["phi"].to_numpy()[:first]
+        self.assertTrue((regular[1:] < regular[:-1]).all())
+        for phi in trace["phi"].to_numpy()[first:]:
+            self.assertTrue(regular.min() < phi < regular.max())
+
+    def test_every_dataset_has_units_and_a_description(self):
+        for name in ("run.h5", "sweep.h5"):
+            datasets = bijam.describe(self.path(name))
+            self.assertGreater(len(datasets), 40, name)
+            for dataset, (units, description) in datasets.items():
+                self.assertTrue(units, f"{name}: {dataset} has no units")
+                self.assertTrue(description, f"{name}: {dataset} has no description")
+        described = bijam.describe(self.path("run.h5"))
+        self.assertEqual(described["traces/decompression/P"][0], "F_0/d_L")
+        self.assertIn("not wrapped", described["states/J1/positions"][1])
+
+    def test_a_schema_2_file_reads_under_the_new_names(self):
+        old = os.path.join(os.path.dirname(__file__), "..", "..", "tests", "data",
+                           "schema2_run.h5")
+        run = bijam.load_run(old)
+        self.assertEqual(run.attributes["schema_version"], 2)
+        trace = run.traces["decompression"]
+        at = trace[trace["phi"] == run.result["phi_J1"]]
+        self.assertEqual(len(at), 1)
+        for name in ("n_L", "n_S", "Z", "P", "alpha"):
+            self.assertEqual(at[name].iloc[0], run.result[name + "1"], name)
+        self.assertFalse(trace["bisection"].any())
+        self.assertIn("coordination", run.states["J1"].columns)
+        self.assertEqual(run.state_attributes["J1"]["P"], run.result["P1"])
 
     def test_state_J1_reproduces_its_packing_fraction(self):
         run = bijam.load_run(self.path("run.h5"))
