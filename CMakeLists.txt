@@ -91,7 +91,11 @@ target_compile_definitions(bijam_io PRIVATE H5_USE_110_API)
 bijam_library(protocol bijam_backbone)
 bijam_library(fire bijam_protocol bijam_backbone NLopt::nlopt)
 bijam_library(dem bijam_protocol bijam_backbone)
-bijam_library(sweeps bijam_io bijam_fire bijam_dem tomlplusplus::tomlplusplus
+# The backend registry, RunSpec and execute(): one run, by backend name. Each
+# backend's options are CLI11 options, kept out of its headers.
+bijam_library(backends bijam_fire bijam_dem)
+target_link_libraries(bijam_backends PRIVATE CLI11::CLI11)
+bijam_library(sweeps bijam_io bijam_backends tomlplusplus::tomlplusplus
               nlohmann_json::nlohmann_json)
 bijam_library(compare bijam_sweeps bijam_io GSL::gsl)
 

@@ -11,6 +11,8 @@
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "dem/damping_regime.hpp"
+#include "dem/dem_backend.hpp"
+#include "fire/fire_backend.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
@@ -313,8 +315,8 @@ int ConvergeCommand::execute() const {
   study.command = fmt::format("bijam converge --seeds {} --rates {} --damping {} -o {}{}{}", seeds_,
                               rates_, damping_, output_, study.run_arguments.empty() ? "" : " ",
                               joined(study.run_arguments));
-  study.fire_resolution = first.fire.j1_resolution;
-  study.dem_resolution = tasks.back().spec.dem.sample_dphi;
+  study.fire_resolution = first.settings_of<FireSettings>().j1_resolution;
+  study.dem_resolution = tasks.back().spec.settings_of<DemSettings>().sample_dphi;
 
   ConvergenceOptions options;
   options.tolerance = tolerance_;

@@ -85,7 +85,7 @@ CrosscheckSide read_side(const std::string& path) {
   s.kind = "run";
   s.runs.push_back(run_of(row_from_result(Task{}, run)));
   s.label = fmt::format("{}, {}", run.backend, run.contact);
-  if (run.backend == "fire")
+  if (!run.minimiser.empty())
     s.label += ", minimiser " + run.minimiser;
   for (const char* key : {"rate", "damping"})
     if (const ParameterValue* v = run.parameters.find(key))

@@ -5,7 +5,7 @@
 #include "app/plain_numbers.hpp"
 #include "app/summary.hpp"
 #include "app/unknown_option.hpp"
-#include "fire/minimiser.hpp"
+#include "backends/backend_registry.hpp"
 #include "io/atomic_file.hpp"
 #include "io/configuration_io.hpp"
 #include "io/run_record.hpp"
@@ -27,23 +27,11 @@ namespace bijam::app {
 
 namespace {
 
-// Bounds that keep every run finite (said in the messages).
-constexpr double min_phi_step = 1e-6;
-constexpr double min_resolution = 1e-12;
-constexpr double min_dem_rate = 1e-8;
-constexpr std::int64_t max_minimiser_iterations = 100'000'000;
 // Closer centres than this (in d_L) are one point to the force law.
 constexpr double coincidence_distance = 1e-9;
 
 [[noreturn]] void bad(const std::string& what) {
   throw InputError(what);
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names)
-    out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 // ---- interruption -------------------------------------------------------------
@@ -76,12 +64,18 @@ void release_output() {
   pending_temp[0] = '\0';
 }
 
-// "2e-05 harmonic, 1e-06 hertz": each law's DEM rigidity threshold, for --help.
-std::string default_pressure_thresholds() {
+// "fire (quasi-static ...), dem (...)" and "1 for fire, 3 for dem", for --help.
+std::string backends_help() {
   std::string out;
-  for (const std::string& name : ContactLaws::names())
-    out += fmt::format("{}{:g} {}", out.empty() ? "" : ", ",
-                       dem_default_pressure_threshold(contact_law_from_name(name)), name);
+  for (const Backend* b : backends())
+    out += fmt::format("{}{} ({})", out.empty() ? "" : ", ", b->name, b->summary);
+  return out;
+}
+
+std::string default_persistences() {
+  std::string out;
+  for (const Backend* b : backends())
+    out += fmt::format("{}{} for {}", out.empty() ? "" : ", ", b->default_persistence, b->name);
   return out;
 }
 
@@ -90,18 +84,12 @@ std::string default_pressure_thresholds() {
 // ---- options ------------------------------------------------------------------
 
 RunOptions::RunOptions(CLI::App& cmd) {
-  RunRequest& rq = defaults_.request;
-  FireSettings& fire = defaults_.fire;
-  DemSettings& dem = defaults_.dem;
-  max_iterations_ = static_cast<std::int64_t>(fire.minimisation.max_iterations);
+  RunRequest& rq = defaults_;
   ns_fraction_ = ns_normalisation_names.name(rq.locator.ns_of_all);
-  steps_per_collision_ = dem.steps_per_collision;
 
   const char* composition = "Composition";
   const char* protocol = "Protocol";
   const char* analysis = "Backbone and transitions";
-  const char* fire_group = "FIRE backend (--backend fire)";
-  const char* dem_group = "DEM backend (--backend dem)";
 
   delta_opt_ = cmd.add_option("--delta", delta_, "size ratio r_S / r_L, in (0, 1]; required")
                    ->group(composition);
@@ -127,9 +115,7 @@ RunOptions::RunOptions(CLI::App& cmd) {
       ->capture_default_str()
       ->group(composition);
 
-  cmd.add_option("--backend", backend_, "fire (quasi-static compress and minimise) or dem")
-      ->capture_default_str()
-      ->group(protocol);
+  cmd.add_option("--backend", backend_, backends_help())->capture_default_str()->group(protocol);
   cmd.add_option("--contact", contact_, "contact law: " + ContactLaws::names_text())
       ->capture_default_str()
       ->group(protocol);
@@ -193,144 +179,38 @@ RunOptions::RunOptions(CLI::App& cmd) {
   persistence_opt_ =
       cmd.add_option("--persistence", persistence_,
                      fmt::format("consecutive unjammed states that end the rigid stretch (>= 1; "
-                                 "default {} for fire, {} for dem)",
-                                 rq.locator.persistence, dem.persistence))
+                                 "default {})",
+                                 default_persistences()))
           ->group(analysis);
 
-  std::string minimiser_help = "energy minimiser: " + joined(minimiser_names());
-  fire_only_ = {
-      cmd.add_option("--protocol", protocol_,
-                     "decompress (the paper's: compress to --phi-max, phi_J on decompression) "
-                     "or quench (O'Hern et al. 2003: random start at --phi0, the current state "
-                     "compressed or decompressed in steps halved at every jammed/unjammed "
-                     "switch)")
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--above-points", above_points_,
-                     "after locating the transitions, minimise this many states at log-spaced "
-                     "dphi in [1e-6, 1e-1] above each (traces above_J1, above_J2), 0 to 1000")
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--minimiser", fire.minimiser, minimiser_help)
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--decompression-minimiser", fire.decompression_minimiser,
-                     "minimiser of the decompression branch and bisections (default: the same "
-                     "as --minimiser)")
-          ->group(fire_group),
-      cmd.add_option("--ftol", fire.minimisation.force_tolerance,
-                     "converged when max_i |F_i| is below this (> 0)")
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--max-iterations", max_iterations_,
-                     "iterations after which a minimisation counts as not converged (>= 1)")
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--phi-step", fire.phi_step,
-                     "step in phi along both branches (> 0, at most phi-max - phi0)")
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--j1-resolution", fire.j1_resolution,
-                     "bracket width of phi_J1 after bisection (> 0)")
-          ->capture_default_str()
-          ->group(fire_group),
-      cmd.add_option("--j2-resolution", fire.j2_resolution,
-                     "bracket width of phi_J2 after bisection (> 0)")
-          ->capture_default_str()
-          ->group(fire_group),
-  };
-
-  dem_only_ = {
-      cmd.add_option("--rate", dem.rate,
-                     "peak compression rate eps_dot t_c of stages III and IV, in (0, 0.1]")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--compaction-rate", dem.compaction_rate,
-                     "peak rate of stage I (phi-init to phi0), in (0, 0.1]")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--decompression-ratio", dem.decompression_ratio,
-                     "decompression this many times slower than compression, in [1e-3, 1e3]")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--restitution", dem.restitution, "coefficient of restitution e, in (0, 1]")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--damping", damping_, "damping regime: paper or overdamped")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--background-damping", dem.background_damping,
-                     "background damping in 1/t_c, in [0, 1e3] (0: the regime's default)")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--relax-damping", dem.relax_damping,
-                     "background damping of the paper regime while relaxing (stage II), 1/t_c")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--dt-factor", steps_per_collision_,
-                     "time steps per binary collision time, dt = t_c / n, in [10, 100000]")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--reference-strain", dem.reference_strain,
-                     "overlap / contact distance at which t_c is taken (Hertz), in (0, 0.5]")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--v0", dem.v0, "initial velocities uniform in [-v0, v0], in d_L / t_c")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--relax-ke", dem.relax_kinetic_threshold,
-                     "stage II ends below this kinetic energy per disk (> 0)")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--relax-max-time", dem.relax_max_time,
-                     "stage II gives up (not converged) after this time, in t_c")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--sample-dphi", dem.sample_dphi,
-                     "trace spacing in phi along stages III and IV (> 0)")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--overlap-guard", dem.overlap_guard,
-                     "stop as unstable once an overlap exceeds this fraction of the smaller "
-                     "diameter, in [0, 2] (0: off)")
-          ->capture_default_str()
-          ->group(dem_group),
-      cmd.add_option("--pressure-threshold", dem.pressure_threshold,
-                     "rigid when the pressure exceeds this (0: the law's default, " +
-                         default_pressure_thresholds() + ")")
-          ->capture_default_str()
-          ->group(dem_group),
-  };
+  // Each backend's own options, in its own group.
+  for (const Backend* b : backends())
+    backends_.push_back({b, b->add_options ? b->add_options(cmd) : nullptr});
 }
 
 RunSpec RunOptions::spec() const {
-  RunSpec s = defaults_;
+  RunSpec s;
+  s.request = defaults_;
   RunRequest& rq = s.request;
 
-  if (backend_ != "fire" && backend_ != "dem")
-    bad(fmt::format("unknown backend '{}': allowed are fire, dem", backend_));
-  s.backend = backend_;
-  const bool fire = backend_ == "fire";
-  for (const CLI::Option* o : fire ? dem_only_ : fire_only_)
-    if (o->count() > 0)
-      bad(fmt::format("{} applies to --backend {} only, not to --backend {}", o->get_name(),
-                      fire ? "dem" : "fire", backend_));
+  const Backend& chosen = find_backend(backend_);
+  s.backend = chosen.name;
+  const BackendOptions* own = nullptr;
+  for (const auto& [backend, options] : backends_) {
+    if (backend == &chosen) {
+      own = options.get();
+      continue;
+    }
+    if (options)
+      for (const CLI::Option* o : options->options())
+        if (o->count() > 0)
+          bad(fmt::format("{} applies to --backend {} only, not to --backend {}", o->get_name(),
+                          backend->name, backend_));
+  }
 
   rq.contact = contact_law_from_name(contact_);
-  if (fire) {
-    const std::vector<std::string> names = minimiser_names();
-    auto known = [&](const std::string& m) {
-      return std::find(names.begin(), names.end(), m) != names.end();
-    };
-    if (!known(s.fire.minimiser))
-      bad(fmt::format("unknown minimiser '{}': allowed are {}", s.fire.minimiser, joined(names)));
-    if (!s.fire.decompression_minimiser.empty() && !known(s.fire.decompression_minimiser))
-      bad(fmt::format("unknown decompression minimiser '{}': allowed are {}",
-                      s.fire.decompression_minimiser, joined(names)));
-  }
   rq.network.rule = backbone_rule_names.parse(backbone_, "backbone rule");
   rq.locator.ns_of_all = ns_normalisation_names.parse(ns_fraction_, "--ns-fraction");
-  s.dem.damping = damping_regime_names.parse(damping_, "damping regime");
 
   const bool from_file = init_opt_->count() > 0;
   if (from_file)
@@ -416,53 +296,13 @@ RunSpec RunOptions::spec() const {
   if (persistence_opt_->count() > 0 && (persistence_ < 1 || persistence_ > 1'000'000))
     bad(fmt::format("--persistence = {} must lie in [1, 1000000]", persistence_));
 
-  if (fire) {
-    rq.locator.criterion = RigidityCriterion::Energy;
-    if (persistence_opt_->count() > 0)
-      rq.locator.persistence = static_cast<std::size_t>(persistence_);
-    FireSettings& f = s.fire;
-    f.protocol = fire_protocol_from_name(protocol_);
-    if (above_points_ < 0 || above_points_ > 1000)
-      bad(fmt::format("--above-points = {} must lie in [0, 1000]", above_points_));
-    f.above_points = static_cast<std::size_t>(above_points_);
-    if (!(f.minimisation.force_tolerance > 0.0))
-      bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
-    if (max_iterations_ < 1 || max_iterations_ > max_minimiser_iterations)
-      bad(fmt::format("--max-iterations = {} must lie in [1, {}]", max_iterations_,
-                      max_minimiser_iterations));
-    f.minimisation.max_iterations = static_cast<std::size_t>(max_iterations_);
-    if (!(f.phi_step >= min_phi_step && f.phi_step <= rq.phi_max - rq.phi0))
-      bad(fmt::format("--phi-step = {} must lie in [{:g}, --phi-max - --phi0 = {}]", f.phi_step,
-                      min_phi_step, rq.phi_max - rq.phi0));
-    // A bisection cannot narrow below the spacing of doubles near phi (~1e-16);
-    // the bound keeps every bisection to a few dozen minimisations.
-    if (!(f.j1_resolution >= min_resolution && f.j1_resolution <= 0.1))
-      bad(fmt::format("--j1-resolution = {} must lie in [{:g}, 0.1]", f.j1_resolution,
-                      min_resolution));
-    if (!(f.j2_resolution >= min_resolution && f.j2_resolution <= 0.1))
-      bad(fmt::format("--j2-resolution = {} must lie in [{:g}, 0.1]", f.j2_resolution,
-                      min_resolution));
-  } else {
-    rq.locator.criterion = RigidityCriterion::Pressure;
-    DemSettings& d = s.dem;
-    if (persistence_opt_->count() > 0)
-      d.persistence = static_cast<int>(persistence_);
-    if (steps_per_collision_ < 10 || steps_per_collision_ > 100'000)
-      bad(fmt::format("--dt-factor = {} must lie in [10, 100000] (dt = t_c / n)",
-                      steps_per_collision_));
-    d.steps_per_collision = static_cast<int>(steps_per_collision_);
-    // Each sample is at least one time step, so a finer spacing only repeats
-    // states; slower rates than the bound take more than ~1e9 steps.
-    if (!(d.sample_dphi >= min_phi_step))
-      bad(fmt::format("--sample-dphi = {} must be at least {:g}", d.sample_dphi, min_phi_step));
-    for (const auto& [name, rate] :
-         {std::pair{"--rate", d.rate}, {"--compaction-rate", d.compaction_rate}})
-      if (rate > 0.0 && rate < min_dem_rate)
-        bad(fmt::format("{} = {} is slower than bijam runs: it must lie in [{:g}, 0.1]", name, rate,
-                        min_dem_rate));
-    // The ranges live with the backend, so the command line cannot drift from them.
-    check_dem_settings(rq, d);
-  }
+  std::optional<std::size_t> persistence;
+  if (persistence_opt_->count() > 0)
+    persistence = static_cast<std::size_t>(persistence_);
+  if (own)
+    s.settings = own->settings(rq, persistence);
+  else if (persistence)
+    rq.locator.persistence = *persistence;
   return s;
 }
 

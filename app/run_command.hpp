@@ -1,11 +1,12 @@
 #pragma once
 
-#include "sweeps/run_spec.hpp"
+#include "backends/run_spec.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ public:
   const std::string& init_path() const { return init_; }
 
 private:
-  RunSpec defaults_; // bound to the options: holds the parsed values afterwards
+  RunRequest defaults_; // bound to the options: holds the parsed values afterwards
   std::string backend_ = "fire";
   std::string contact_ = contact_law_name(RunRequest{}.contact);
   double delta_ = 0.0;
@@ -37,19 +38,18 @@ private:
   std::int64_t n_ = 1000;
   std::string seed_;
   std::string backbone_ = backbone_rule_names.name(NetworkOptions{}.rule);
-  std::string damping_ = damping_regime_names.name(DemSettings{}.damping);
-  std::string protocol_ = fire_protocol_names.name(FireSettings{}.protocol);
-  std::int64_t above_points_ = 0;
   std::string ns_fraction_;
-  std::int64_t max_iterations_ = 0;
   std::int64_t persistence_ = 0;
   CLI::Option* persistence_opt_ = nullptr;
-  std::int64_t steps_per_collision_ = 0;
   CLI::Option *delta_opt_ = nullptr, *xs_opt_ = nullptr, *fn_opt_ = nullptr;
   CLI::Option *n_opt_ = nullptr, *init_opt_ = nullptr;
   std::string init_;
   mutable std::string init_note_;
-  std::vector<CLI::Option*> fire_only_, dem_only_;
+  struct BoundBackend {
+    const Backend* backend;
+    std::unique_ptr<BackendOptions> options; // null: it has none of its own
+  };
+  std::vector<BoundBackend> backends_; // every registered backend's options, bound here
 };
 
 // Parses `bijam run` physics arguments (no -o, --json, --quiet) into a spec, for

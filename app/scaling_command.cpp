@@ -220,8 +220,8 @@ int ScalingCommand::execute() const {
   study.command = fmt::format("bijam scaling --sizes {} --seeds {} --protocols {} --above-points "
                               "{} -o {}{}",
                               sizes_, seeds_, protocols_, above_points_, output_, args);
-  study.j1_resolution = largest.fire.j1_resolution;
-  study.j2_resolution = largest.fire.j2_resolution;
+  study.j1_resolution = largest.settings_of<FireSettings>().j1_resolution;
+  study.j2_resolution = largest.settings_of<FireSettings>().j2_resolution;
 
   ScalingOptions options;
   options.fixed_nu = nu_;

@@ -47,7 +47,8 @@ std::string human_summary(const RunResult& r, const std::string& output) {
       out += state_line("phi_J2", *t.phi_j2, r.state_j2);
   }
 
-  if (r.backend == "dem")
+  // A time-stepping backend counts steps, a minimising one minimisations.
+  if (r.steps > 0)
     out += fmt::format("work: {} steps, {} force evaluations, {:.3f} s\n", r.steps,
                        r.force_evaluations, r.wall_seconds);
   else

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sweeps/run_spec.hpp"
+#include "backends/run_spec.hpp"
 
 #include <cstddef>
 #include <functional>

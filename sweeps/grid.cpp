@@ -1,5 +1,6 @@
 #include "sweeps/grid.hpp"
 
+#include "backends/backend_registry.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
 
@@ -187,9 +188,13 @@ Grid parse_grid(const std::string& text, const std::string& path) {
     const std::string k(key.str());
     if (k == "backend") {
       auto v = node.value_exact<std::string>();
-      if (!v || (*v != "fire" && *v != "dem"))
-        throw InputError("grid: backend must be \"fire\" or \"dem\"");
-      g.backend = *v;
+      if (!v)
+        throw InputError("grid: backend must be a string naming a backend");
+      try {
+        g.backend = find_backend(*v).name;
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("grid: {}", e.what()));
+      }
     } else if (k == "N") {
       auto v = node.value_exact<std::int64_t>();
       if (!v || *v < 2 || *v > static_cast<std::int64_t>(max_disks))

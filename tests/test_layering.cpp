@@ -94,8 +94,8 @@ TEST_CASE("the includes follow the link graph of CMakeLists.txt, one way", "[lay
   const fs::path root = BIJAM_SOURCE_DIR;
   const auto links = link_graph(slurp(root / "CMakeLists.txt"));
   // The rooms as README's layout table names them; each must be in the build.
-  const std::set<std::string> folders = {"packing", "backbone", "protocol", "io", "fire",
-                                         "dem",     "sweeps",   "compare",  "app"};
+  const std::set<std::string> folders = {"packing", "backbone", "protocol", "io",      "fire",
+                                         "dem",     "backends", "sweeps",   "compare", "app"};
   for (const std::string& f : folders) {
     INFO(f);
     REQUIRE(links.count(f) == 1);

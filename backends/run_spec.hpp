@@ -2,23 +2,32 @@
 
 #include "backbone/run_request.hpp"
 #include "backbone/run_result.hpp"
-#include "dem/dem_backend.hpp"
-#include "fire/fire_backend.hpp"
+#include "backends/backend.hpp"
 
+#include <any>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace bijam {
 
-// One fully specified run: which backend, and everything both backends need.
+// One fully specified run: the backend by its registered name, what every
+// backend is asked (the request), and that backend's own settings.
 struct RunSpec {
   std::string backend = "fire";
   RunRequest request;
-  FireSettings fire;
-  DemSettings dem;
+  BackendSettings settings; // empty: the backend's defaults
+
+  // The settings as the type the caller knows the backend to take.
+  template <class S> const S& settings_of() const {
+    if (const S* s = std::any_cast<S>(&settings))
+      return *s;
+    throw std::logic_error("RunSpec: backend '" + backend + "' holds settings of another type");
+  }
 };
 
+// Runs the spec through its backend's registry entry (find_backend).
 RunResult execute(const RunSpec& spec);
 
 // Turns `bijam run` arguments into a RunSpec, validating them (throws InputError).

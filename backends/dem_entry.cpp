@@ -1,0 +1,150 @@
+// The dem backend's registry entry: its options and their checks.
+#include "backends/builtin_backends.hpp"
+#include "dem/damping_regime.hpp"
+#include "dem/dem_backend.hpp"
+#include "packing/error.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <fmt/format.h>
+#include <utility>
+
+namespace bijam::detail {
+
+namespace {
+
+// Bounds that keep every run finite (said in the messages).
+constexpr double min_sample_dphi = 1e-6;
+constexpr double min_dem_rate = 1e-8;
+
+[[noreturn]] void bad(const std::string& what) {
+  throw InputError(what);
+}
+
+// "2e-05 harmonic, 1e-06 hertz": each law's DEM rigidity threshold, for --help.
+std::string default_pressure_thresholds() {
+  std::string out;
+  for (const std::string& name : ContactLaws::names())
+    out += fmt::format("{}{:g} {}", out.empty() ? "" : ", ",
+                       dem_default_pressure_threshold(contact_law_from_name(name)), name);
+  return out;
+}
+
+class DemOptions final : public BackendOptions {
+public:
+  explicit DemOptions(CLI::App& cmd) {
+    DemSettings& dem = dem_;
+    steps_per_collision_ = dem.steps_per_collision;
+    const char* group = "DEM backend (--backend dem)";
+    options_ = {
+        cmd.add_option("--rate", dem.rate,
+                       "peak compression rate eps_dot t_c of stages III and IV, in (0, 0.1]")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--compaction-rate", dem.compaction_rate,
+                       "peak rate of stage I (phi-init to phi0), in (0, 0.1]")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--decompression-ratio", dem.decompression_ratio,
+                       "decompression this many times slower than compression, in [1e-3, 1e3]")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--restitution", dem.restitution, "coefficient of restitution e, in (0, 1]")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--damping", damping_, "damping regime: paper or overdamped")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--background-damping", dem.background_damping,
+                       "background damping in 1/t_c, in [0, 1e3] (0: the regime's default)")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--relax-damping", dem.relax_damping,
+                       "background damping of the paper regime while relaxing (stage II), 1/t_c")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--dt-factor", steps_per_collision_,
+                       "time steps per binary collision time, dt = t_c / n, in [10, 100000]")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--reference-strain", dem.reference_strain,
+                       "overlap / contact distance at which t_c is taken (Hertz), in (0, 0.5]")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--v0", dem.v0, "initial velocities uniform in [-v0, v0], in d_L / t_c")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--relax-ke", dem.relax_kinetic_threshold,
+                       "stage II ends below this kinetic energy per disk (> 0)")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--relax-max-time", dem.relax_max_time,
+                       "stage II gives up (not converged) after this time, in t_c")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--sample-dphi", dem.sample_dphi,
+                       "trace spacing in phi along stages III and IV (> 0)")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--overlap-guard", dem.overlap_guard,
+                       "stop as unstable once an overlap exceeds this fraction of the smaller "
+                       "diameter, in [0, 2] (0: off)")
+            ->capture_default_str()
+            ->group(group),
+        cmd.add_option("--pressure-threshold", dem.pressure_threshold,
+                       "rigid when the pressure exceeds this (0: the law's default, " +
+                           default_pressure_thresholds() + ")")
+            ->capture_default_str()
+            ->group(group),
+    };
+  }
+
+  std::vector<CLI::Option*> options() const override { return options_; }
+
+  BackendSettings settings(RunRequest& rq, std::optional<std::size_t> persistence) const override {
+    DemSettings d = dem_;
+    d.damping = damping_regime_names.parse(damping_, "damping regime");
+    rq.locator.criterion = RigidityCriterion::Pressure;
+    if (persistence)
+      d.persistence = static_cast<int>(*persistence);
+    if (steps_per_collision_ < 10 || steps_per_collision_ > 100'000)
+      bad(fmt::format("--dt-factor = {} must lie in [10, 100000] (dt = t_c / n)",
+                      steps_per_collision_));
+    d.steps_per_collision = static_cast<int>(steps_per_collision_);
+    // Each sample is at least one time step, so a finer spacing only repeats
+    // states; slower rates than the bound take more than ~1e9 steps.
+    if (!(d.sample_dphi >= min_sample_dphi))
+      bad(fmt::format("--sample-dphi = {} must be at least {:g}", d.sample_dphi, min_sample_dphi));
+    for (const auto& [name, rate] :
+         {std::pair{"--rate", d.rate}, {"--compaction-rate", d.compaction_rate}})
+      if (rate > 0.0 && rate < min_dem_rate)
+        bad(fmt::format("{} = {} is slower than bijam runs: it must lie in [{:g}, 0.1]", name, rate,
+                        min_dem_rate));
+    // The ranges live with the backend, so the command line cannot drift from them.
+    check_dem_settings(rq, d);
+    return d;
+  }
+
+private:
+  DemSettings dem_; // bound to the options: holds the parsed values afterwards
+  std::string damping_ = damping_regime_names.name(DemSettings{}.damping);
+  std::int64_t steps_per_collision_ = 0;
+  std::vector<CLI::Option*> options_;
+};
+
+} // namespace
+
+Backend dem_backend() {
+  Backend b;
+  b.name = "dem";
+  b.summary = "the paper's four-stage dynamic protocol";
+  b.default_persistence = static_cast<std::size_t>(DemSettings{}.persistence);
+  b.add_options = [](CLI::App& cmd) { return std::make_unique<DemOptions>(cmd); };
+  b.run = [](const RunRequest& request, const BackendSettings& settings) {
+    const auto* s = std::any_cast<DemSettings>(&settings);
+    return run_dem(request, s ? *s : DemSettings{});
+  };
+  return b;
+}
+
+} // namespace bijam::detail
