@@ -1,6 +1,7 @@
 #pragma once
 
 #include "dem/dashpot.hpp"
+#include "dem/denormals_as_zero.hpp"
 #include "dem/instability.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/elastic_force_kernel.hpp"
@@ -108,6 +109,7 @@ public:
   // Throws DemInstability on NaN or an overlap beyond the guard.
   template <class Box, class After>
   std::size_t advance(std::size_t max_steps, const Box& box, After&& after) {
+    const DenormalsAsZero flush;
     return std::visit([&](const auto& l) { return advance_with(l, max_steps, box, after); }, law_);
   }
 
