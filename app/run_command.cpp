@@ -13,6 +13,7 @@
 #include "packing/composition.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/error.hpp"
+#include "protocol/protocol_run.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -272,10 +273,7 @@ RunSpec RunOptions::spec() const {
                                           : composition_from_fn(delta_, fn_, n);
   }
 
-  if (!(rq.phi_init > 0.0 && rq.phi_init < rq.phi0 && rq.phi0 < rq.phi_max && rq.phi_max < 1.0))
-    bad(fmt::format("packing fractions out of order: need 0 < --phi-init < --phi0 < --phi-max "
-                    "< 1, got {}, {}, {}",
-                    rq.phi_init, rq.phi0, rq.phi_max));
+  check_phi_order(rq); // --phi-init, --phi0, --phi-max
   // The Verlet skin is a fraction of a diameter; beyond one the list holds the box.
   if (!(rq.skin >= 0.0 && rq.skin <= 1.0))
     bad(fmt::format("--skin = {} must lie in [0, 1] d_L (0 chooses it)", rq.skin));

@@ -1,10 +1,10 @@
 // The dem backend's registry entry: its options and their checks.
+#include "backends/backend_option.hpp"
 #include "backends/builtin_backends.hpp"
 #include "dem/damping_regime.hpp"
 #include "dem/dem_backend.hpp"
 #include "packing/error.hpp"
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <fmt/format.h>
 #include <utility>
@@ -35,67 +35,39 @@ public:
   explicit DemOptions(CLI::App& cmd) {
     DemSettings& dem = dem_;
     steps_per_collision_ = dem.steps_per_collision;
-    const char* group = "DEM backend (--backend dem)";
+    const std::string group = "DEM backend (--backend dem)";
     options_ = {
-        cmd.add_option("--rate", dem.rate,
-                       "peak compression rate eps_dot t_c of stages III and IV, in (0, 0.1]")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--compaction-rate", dem.compaction_rate,
-                       "peak rate of stage I (phi-init to phi0), in (0, 0.1]")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--decompression-ratio", dem.decompression_ratio,
-                       "decompression this many times slower than compression, in [1e-3, 1e3]")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--restitution", dem.restitution, "coefficient of restitution e, in (0, 1]")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--damping", damping_, "damping regime: paper or overdamped")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--background-damping", dem.background_damping,
-                       "background damping in 1/t_c, in [0, 1e3] (0: the regime's default)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--relax-damping", dem.relax_damping,
-                       "background damping of the paper regime while relaxing (stage II), 1/t_c")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--dt-factor", steps_per_collision_,
-                       "time steps per binary collision time, dt = t_c / n, in [10, 100000]")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--reference-strain", dem.reference_strain,
-                       "overlap / contact distance at which t_c is taken (Hertz), in (0, 0.5]")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--v0", dem.v0, "initial velocities uniform in [-v0, v0], in d_L / t_c")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--relax-ke", dem.relax_kinetic_threshold,
-                       "stage II ends below this kinetic energy per disk (> 0)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--relax-max-time", dem.relax_max_time,
-                       "stage II gives up (not converged) after this time, in t_c")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--sample-dphi", dem.sample_dphi,
-                       "trace spacing in phi along stages III and IV (> 0)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--overlap-guard", dem.overlap_guard,
+        backend_option(cmd, group, "--rate", dem.rate,
+                       "peak compression rate eps_dot t_c of stages III and IV, in (0, 0.1]"),
+        backend_option(cmd, group, "--compaction-rate", dem.compaction_rate,
+                       "peak rate of stage I (phi-init to phi0), in (0, 0.1]"),
+        backend_option(cmd, group, "--decompression-ratio", dem.decompression_ratio,
+                       "decompression this many times slower than compression, in [1e-3, 1e3]"),
+        backend_option(cmd, group, "--restitution", dem.restitution,
+                       "coefficient of restitution e, in (0, 1]"),
+        backend_option(cmd, group, "--damping", damping_, "damping regime: paper or overdamped"),
+        backend_option(cmd, group, "--background-damping", dem.background_damping,
+                       "background damping in 1/t_c, in [0, 1e3] (0: the regime's default)"),
+        backend_option(cmd, group, "--relax-damping", dem.relax_damping,
+                       "background damping of the paper regime while relaxing (stage II), 1/t_c"),
+        backend_option(cmd, group, "--dt-factor", steps_per_collision_,
+                       "time steps per binary collision time, dt = t_c / n, in [10, 100000]"),
+        backend_option(cmd, group, "--reference-strain", dem.reference_strain,
+                       "overlap / contact distance at which t_c is taken (Hertz), in (0, 0.5]"),
+        backend_option(cmd, group, "--v0", dem.v0,
+                       "initial velocities uniform in [-v0, v0], in d_L / t_c"),
+        backend_option(cmd, group, "--relax-ke", dem.relax_kinetic_threshold,
+                       "stage II ends below this kinetic energy per disk (> 0)"),
+        backend_option(cmd, group, "--relax-max-time", dem.relax_max_time,
+                       "stage II gives up (not converged) after this time, in t_c"),
+        backend_option(cmd, group, "--sample-dphi", dem.sample_dphi,
+                       "trace spacing in phi along stages III and IV (> 0)"),
+        backend_option(cmd, group, "--overlap-guard", dem.overlap_guard,
                        "stop as unstable once an overlap exceeds this fraction of the smaller "
-                       "diameter, in [0, 2] (0: off)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--pressure-threshold", dem.pressure_threshold,
+                       "diameter, in [0, 2] (0: off)"),
+        backend_option(cmd, group, "--pressure-threshold", dem.pressure_threshold,
                        "rigid when the pressure exceeds this (0: the law's default, " +
-                           default_pressure_thresholds() + ")")
-            ->capture_default_str()
-            ->group(group),
+                           default_pressure_thresholds() + ")"),
     };
   }
 

@@ -1,10 +1,10 @@
 // The fire backend's registry entry: its options and their checks.
+#include "backends/backend_option.hpp"
 #include "backends/builtin_backends.hpp"
 #include "fire/fire_backend.hpp"
 #include "fire/minimiser.hpp"
 #include "packing/error.hpp"
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
 #include <fmt/format.h>
@@ -34,48 +34,32 @@ public:
   explicit FireOptions(CLI::App& cmd) {
     FireSettings& fire = fire_;
     max_iterations_ = static_cast<std::int64_t>(fire.minimisation.max_iterations);
-    const char* group = "FIRE backend (--backend fire)";
+    const std::string group = "FIRE backend (--backend fire)";
     const std::string minimiser_help = "energy minimiser: " + joined(minimiser_names());
     options_ = {
-        cmd.add_option("--protocol", protocol_,
+        backend_option(cmd, group, "--protocol", protocol_,
                        "decompress (the paper's: compress to --phi-max, phi_J on decompression) "
                        "or quench (O'Hern et al. 2003: random start at --phi0, the current state "
                        "compressed or decompressed in steps halved at every jammed/unjammed "
-                       "switch)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--above-points", above_points_,
+                       "switch)"),
+        backend_option(cmd, group, "--above-points", above_points_,
                        "after locating the transitions, minimise this many states at log-spaced "
-                       "dphi in [1e-6, 1e-1] above each (traces above_J1, above_J2), 0 to 1000")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--minimiser", fire.minimiser, minimiser_help)
-            ->capture_default_str()
-            ->group(group),
+                       "dphi in [1e-6, 1e-1] above each (traces above_J1, above_J2), 0 to 1000"),
+        backend_option(cmd, group, "--minimiser", fire.minimiser, minimiser_help),
         cmd.add_option("--decompression-minimiser", fire.decompression_minimiser,
                        "minimiser of the decompression branch and bisections (default: the same "
                        "as --minimiser)")
             ->group(group),
-        cmd.add_option("--ftol", fire.minimisation.force_tolerance,
-                       "converged when max_i |F_i| is below this (> 0)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--max-iterations", max_iterations_,
-                       "iterations after which a minimisation counts as not converged (>= 1)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--phi-step", fire.phi_step,
-                       "step in phi along both branches (> 0, at most phi-max - phi0)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--j1-resolution", fire.j1_resolution,
-                       "bracket width of phi_J1 after bisection (> 0)")
-            ->capture_default_str()
-            ->group(group),
-        cmd.add_option("--j2-resolution", fire.j2_resolution,
-                       "bracket width of phi_J2 after bisection (> 0)")
-            ->capture_default_str()
-            ->group(group),
+        backend_option(cmd, group, "--ftol", fire.minimisation.force_tolerance,
+                       "converged when max_i |F_i| is below this (> 0)"),
+        backend_option(cmd, group, "--max-iterations", max_iterations_,
+                       "iterations after which a minimisation counts as not converged (>= 1)"),
+        backend_option(cmd, group, "--phi-step", fire.phi_step,
+                       "step in phi along both branches (> 0, at most phi-max - phi0)"),
+        backend_option(cmd, group, "--j1-resolution", fire.j1_resolution,
+                       "bracket width of phi_J1 after bisection (> 0)"),
+        backend_option(cmd, group, "--j2-resolution", fire.j2_resolution,
+                       "bracket width of phi_J2 after bisection (> 0)"),
     };
   }
 

@@ -93,7 +93,9 @@ std::map<std::string, std::set<std::string>> include_graph(const fs::path& root,
 TEST_CASE("the includes follow the link graph of CMakeLists.txt, one way", "[layering]") {
   const fs::path root = BIJAM_SOURCE_DIR;
   const auto links = link_graph(slurp(root / "CMakeLists.txt"));
-  // The rooms as README's layout table names them; each must be in the build.
+  // The rooms as README's layout table names them; each must be in the build. From
+  // the bottom: packing, backbone, protocol (the skeleton), fire and dem, backends
+  // (registry, RunSpec, execute); io beside them on backbone; sweeps, compare, app.
   const std::set<std::string> folders = {"packing", "backbone", "protocol", "io",      "fire",
                                          "dem",     "backends", "sweeps",   "compare", "app"};
   for (const std::string& f : folders) {
