@@ -130,7 +130,9 @@ Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crossch
     return fmt::format(
         "set title '{{/Symbol D}}{{/Symbol f}}_{{J{}}} = A - B'\n"
         "set ylabel '{{/Symbol D}}{{/Symbol f}}_{{J{}}}'\n"
-        "plot 'crosscheck.dat' using 2:{}:1 with lines lw 1.2 lc palette notitle, \\\n"
+        "# The zero line (a curve, so autoscaling keeps it inside the padded range).\n"
+        "plot 0 with lines lt -1 lw 1 notitle, \\\n"
+        "     'crosscheck.dat' using 2:{}:1 with lines lw 1.2 lc palette notitle, \\\n"
         "     '' using 2:{}:{}:1 with yerrorbars pt 7 ps 1.1 lc palette title 'A - B (± error)', "
         "\\\n"
         "     '' using 2:{} with points pt 6 ps 3 lw 2 lc rgb '#d62728' title 'transition counts "
@@ -158,6 +160,7 @@ Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crossch
       "set palette defined (0 '#30123b', 1 '#4686fb', 2 '#1be5b5', 3 '#a4fc3c', 4 '#fbb938', "
       "5 '#e4460a', 6 '#7a0403')\n"
       "set xzeroaxis lt -1 lw 1\n"
+
       "set offsets 0, 0, graph 0.06, graph 0.06\n"
       "set grid lc rgb '#d0d0d0'\n"
       "set key below horizontal box\n"

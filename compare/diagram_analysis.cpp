@@ -34,6 +34,14 @@ double mean_or_nan(const PointAverage::Stat& s) {
   return s.count ? s.mean : nan;
 }
 
+double residual_dn_s(const PointAverage& p) {
+  if (p.runs == 0)
+    return nan;
+  return p.dn_s.count
+             ? p.dn_s.mean * static_cast<double>(p.dn_s.count) / static_cast<double>(p.runs)
+             : 0.0;
+}
+
 double std_or_nan(const PointAverage::Stat& s) {
   return s.count ? s.std : nan;
 }
@@ -67,16 +75,7 @@ DiagramAnalysis analyse(const DiagramInput& in, const DiagramOptions& opt) {
       g, [](const PointAverage& p) { return mean_or_nan(p.n_l1); }, &a.filled_fractions);
   const Surface ns1 = surface_of(
       g, [](const PointAverage& p) { return mean_or_nan(p.n_s1); }, nullptr);
-  const Surface dns = surface_of(
-      g,
-      [](const PointAverage& p) {
-        if (p.runs == 0)
-          return nan;
-        return p.dn_s.count
-                   ? p.dn_s.mean * static_cast<double>(p.dn_s.count) / static_cast<double>(p.runs)
-                   : 0.0;
-      },
-      nullptr);
+  const Surface dns = surface_of(g, residual_dn_s, nullptr);
   // A cubic overshoots near steep steps; fractions outside [0, 1] are that, not physics.
   a.n_l1 = clamped(sample(nl1, res, res), 0.0, 1.0);
   a.n_s1 = clamped(sample(ns1, res, res), 0.0, 1.0);

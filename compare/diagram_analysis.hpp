@@ -38,6 +38,9 @@ struct DiagramAnalysis {
 DiagramAnalysis analyse(const DiagramInput& in, const DiagramOptions& opt);
 
 double mean_or_nan(const PointAverage::Stat& s);
+// n_S2 - n_S1 over all finished runs of a point, 0 for those with one transition
+// (they have no residual); NaN where no run finished.
+double residual_dn_s(const PointAverage& p);
 double std_or_nan(const PointAverage::Stat& s);
 // N_S / N_L at (X_S, delta); NaN at X_S = 1.
 double ns_over_nl(double xs, double delta);

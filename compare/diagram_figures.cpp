@@ -77,6 +77,45 @@ std::string surface_dat(const DiagramAnalysis& a) {
   return s;
 }
 
+// The cell edges of sorted grid values: midway between neighbours, the outer ones
+// at the first and last value (the maps' range).
+std::vector<double> cell_edges(const std::vector<double>& v) {
+  std::vector<double> e{v.front()};
+  for (std::size_t k = 1; k < v.size(); ++k)
+    e.push_back(0.5 * (v[k - 1] + v[k]));
+  e.push_back(v.back());
+  return e;
+}
+
+// One flat cell per grid point, in gnuplot's grid format for pm3d: every cell edge
+// appears twice, so each drawn quad has four corners of one point's value and the
+// quads between two copies of an edge have no area. For indicator-like quantities,
+// where an interpolant would invent values between the measured points.
+std::string cells_dat(const DiagramAnalysis& a) {
+  const DiagramGrid& g = a.grid;
+  const std::vector<double> de = cell_edges(g.delta), ce = cell_edges(g.composition);
+  std::string s = "# bijam diagram: the measured grid points as flat cells (no interpolation);\n"
+                  "# each cell edge is written twice, so pm3d draws every cell in its point's "
+                  "value\n# columns: 1 delta  2 X_S  3 f_n  4 dn_S (n_S2 - n_S1 over all runs, 0 "
+                  "for one transition)  5 two_transitions / runs\n";
+  for (std::size_t r = 0; r < 2 * g.delta.size(); ++r) {
+    if (r > 0)
+      s += '\n';
+    const std::size_t i = r / 2;
+    const double d = de[i + r % 2];
+    for (std::size_t col = 0; col < 2 * g.composition.size(); ++col) {
+      const std::size_t j = col / 2;
+      const double c = ce[j + col % 2];
+      const PointAverage* p = g.at(i, j);
+      const double dn = p ? residual_dn_s(*p) : nan;
+      const double two = p && p->runs ? static_cast<double>(p->two) / p->runs : nan;
+      s += fmt::format("{} {} {} {} {}\n", dat(d), dat(g.xs(d, c)), dat(g.fn(d, c)), dat(dn),
+                       dat(two));
+    }
+  }
+  return s;
+}
+
 std::string slices_dat(const DiagramAnalysis& a) {
   const DiagramGrid& g = a.grid;
   std::string s = "# bijam diagram: the interpolated phi_J1 along the composition at each "
@@ -153,6 +192,13 @@ std::string features_dat(const DiagramAnalysis& a) {
   return s;
 }
 
+std::string delta_words(const std::vector<double>& deltas) {
+  std::string s;
+  for (double d : deltas)
+    s += fmt::format("{}{:g}", s.empty() ? "" : " ", d);
+  return s;
+}
+
 std::string values_gp(const DiagramAnalysis& a) {
   const EmergingPoint& e = a.emerging;
   double y_hi = a.phi_hi;
@@ -163,12 +209,13 @@ std::string values_gp(const DiagramAnalysis& a) {
                      "xs_star = {}\nxs_star_err = {}\ndelta_star = {}\ndelta_star_err = {}\n"
                      "xs_lo = {}\nxs_hi = {}\ndelta_lo = {}\ndelta_hi = {}\n"
                      "phi_lo = {}\nphi_hi = {}\nsurf_lo = {}\nsurf_hi = {}\nfurnas_hi = {}\n"
-                     "phi_mono = {}\nfurnas_xs = {}\nn_delta = {}\n",
+                     "phi_mono = {}\nfurnas_xs = {}\nn_delta = {}\n"
+                     "deltas = \"{}\"   # the size ratios, word(deltas, k + 1) is block k\n",
                      e.found ? 1 : 0, dat(e.found ? e.xs : 0.0), dat(e.found ? e.xs_error : 0.0),
                      dat(e.found ? e.delta : 0.0), dat(e.found ? e.delta_error : 0.0), dat(a.xs_lo),
                      dat(a.xs_hi), dat(a.delta_lo), dat(a.delta_hi), dat(a.phi_lo), dat(a.phi_hi),
                      dat(a.surf_lo), dat(a.surf_hi), dat(y_hi), dat(a.phi_mono), dat(a.furnas_xs),
-                     a.grid.delta.size());
+                     a.grid.delta.size(), delta_words(a.grid.delta));
 }
 
 // --- gnuplot scripts ------------------------------------------------------------------
@@ -185,6 +232,14 @@ set datafile missing "NaN"
 set palette defined (0 '#30123b', 1 '#4686fb', 2 '#1be5b5', 3 '#a4fc3c', 4 '#fbb938', \
                      5 '#e4460a', 6 '#7a0403')
 set grid front lc rgb '#80808080'
+# One distinguishable colour per size ratio (block k of points.dat and slices.dat),
+# instead of a continuous palette on which neighbouring hues look alike.
+colours = "#1f77b4 #d62728 #2ca02c #ff7f0e #9467bd #17becf #8c564b #e377c2 #7f7f7f #bcbd22 #000080 #00a86b #ff1493 #a0522d #4b0082 #2f4f4f"
+colour(k) = word(colours, k % words(colours) + 1)
+delta_title(k) = sprintf('{/Symbol d} = %s', word(deltas, k + 1))
+# A label beside a vertical line at x: on its right in the left half of the plot,
+# on its left in the right half, so it never leaves the axes.
+beside(x) = (x - xs_lo < 0.5 * (xs_hi - xs_lo)) ? 1 : -1
 )";
 
 // A map of one column of surface.dat over (X_S, delta), with the emerging point dashed.
@@ -218,7 +273,13 @@ set surface
 if (found) {
   set arrow 1 from xs_lo, delta_star to xs_star, delta_star nohead dt 2 lw 2.5 lc 'black' front
   set arrow 2 from xs_star, delta_lo to xs_star, delta_star nohead dt 2 lw 2.5 lc 'black' front
-  set label 1 sprintf('emerging point (%.3f, %.3f)', xs_star, delta_star) at xs_star, delta_star right offset -1, -1 front
+  # Above the point in the lower half, below it in the upper: inside the axes.
+  label_dy = (delta_star - delta_lo < 0.5 * (delta_hi - delta_lo)) ? 1 : -1
+  if (beside(xs_star) > 0) {
+    set label 1 sprintf('emerging point (%.3f, %.3f)', xs_star, delta_star) at xs_star, delta_star left offset 1, label_dy front boxed
+  } else {
+    set label 1 sprintf('emerging point (%.3f, %.3f)', xs_star, delta_star) at xs_star, delta_star right offset -1, label_dy front boxed
+  }
 }
 set bmargin 7
 set style textbox opaque noborder
@@ -265,26 +326,31 @@ splot 'surface.dat' using 2:1:4 every 4:4 with pm3d notitle, \
 std::string fig1b_gp() {
   return R"(# Fig. 1b: phi_J against X_S for each size ratio: the interpolated first-transition
 # line, the measured first and second transitions with standard deviations over realisations.
-width = 1100; height = 800
+width = 1100; height = 850
 load 'common.gp'
 load 'values.gp'
 set output 'fig1b_phi_vs_xs.png'
-set title '{/Symbol f}_J against X_S per size ratio (colour: {/Symbol d})'
+set title '{/Symbol f}_J against X_S per size ratio'
 set xlabel 'X_S'
 set ylabel '{/Symbol f}_J'
 set xrange [xs_lo:xs_hi]
 set yrange [phi_lo - 0.005:phi_hi + 0.005]
-set cbrange [delta_lo:delta_hi]
-set cblabel '{/Symbol d}'
 if (found) {
   set arrow 1 from xs_star, graph 0 to xs_star, graph 1 nohead dt 2 lw 2 lc 'black'
-  set label 1 sprintf('X_S^* = %.3f', xs_star) at xs_star, graph 0.96 right offset -0.5, 0
+  if (beside(xs_star) > 0) {
+    set label 1 sprintf('X_S^* = %.3f', xs_star) at xs_star, graph 0.96 left offset 0.5, 0 front boxed
+  } else {
+    set label 1 sprintf('X_S^* = %.3f', xs_star) at xs_star, graph 0.96 right offset -0.5, 0 front boxed
+  }
 }
-set key below horizontal box
-plot 'slices.dat' using 2:4:1 with lines lw 1.5 lc palette notitle, \
-     'points.dat' using 2:12:13:1 with yerrorbars pt 7 ps 1.0 lc palette title 'first transition', \
-     'points.dat' using 2:14:1 with lines dt 2 lw 1.5 lc palette notitle, \
-     'points.dat' using 2:14:15:1 with yerrorbars pt 9 ps 1.4 lc palette title 'second transition'
+set style textbox opaque noborder
+set key below horizontal maxcols 6 box
+plot for [k=0:n_delta-1] 'slices.dat' index k using 2:4 with lines lw 1.5 lc rgb colour(k) title delta_title(k), \
+     for [k=0:n_delta-1] 'points.dat' index k using 2:12:13 with yerrorbars pt 7 ps 1.0 lc rgb colour(k) notitle, \
+     for [k=0:n_delta-1] 'points.dat' index k using 2:14 with lines dt 2 lw 1.5 lc rgb colour(k) notitle, \
+     for [k=0:n_delta-1] 'points.dat' index k using 2:14:15 with yerrorbars pt 9 ps 1.4 lc rgb colour(k) notitle, \
+     NaN with points pt 7 ps 1.0 lc 'black' title 'first transition', \
+     NaN with points pt 9 ps 1.4 lc 'black' title 'second transition'
 )";
 }
 
@@ -306,10 +372,13 @@ splot 'surface.dat' using 2:1:5 with pm3d notitle, \
 set title '(b) n_{S1}: small disks in the backbone at the first transition'
 splot 'surface.dat' using 2:1:6 with pm3d notitle, \
       'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
-set title '(c) n_{S2} - n_{S1} (0 where one transition)'
+set title '(c) n_{S2} - n_{S1} per grid point (0 where one transition)'
 set cbrange [0:*]
-splot 'surface.dat' using 2:1:7 with pm3d notitle, \
-      'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
+# Flat cells, not an interpolant: between a point with a second transition and one
+# without, a smooth surface would invent residuals nobody measured.
+splot 'cells.dat' using 2:1:4 with pm3d notitle, \
+      'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle, \
+      'points.dat' using 2:1:($10 > 0 ? 0 : NaN) with points pt 9 ps 1.2 lc 'red' notitle
 unset multiplot
 )";
 }
@@ -321,22 +390,22 @@ width = 1100; height = 800
 load 'common.gp'
 load 'values.gp'
 set output 'figS3_overlap.png'
-set title 'Mean overlap at the transitions (colour: {/Symbol d})'
+set title 'Mean overlap at the transitions'
 set xlabel 'X_S'
 set ylabel '<{/Symbol a}> / d_L'
 set logscale y
 set format y '10^{%L}'
 set xrange [xs_lo:xs_hi]
-set cbrange [delta_lo:delta_hi]
-set cblabel '{/Symbol d}'
 if (found) {
   set arrow 1 from xs_star, graph 0 to xs_star, graph 1 nohead dt 2 lw 2 lc 'black'
 }
 # On the log scale a lower bar is held at a tenth of the mean.
 lower(m, s) = (m - s > 0.1 * m) ? m - s : 0.1 * m
-set key below horizontal box
-plot 'points.dat' using 2:($20 > 0 ? $20 : NaN):(lower($20, $21)):($20 + $21):1 with yerrorbars pt 7 ps 1.0 lc palette title 'first transition', \
-     'points.dat' using 2:($22 > 0 ? $22 : NaN):(lower($22, $23)):($22 + $23):1 with yerrorbars pt 9 ps 1.4 lc palette title 'second transition'
+set key below horizontal maxcols 6 box
+plot for [k=0:n_delta-1] 'points.dat' index k using 2:($20 > 0 ? $20 : NaN):(lower($20, $21)):($20 + $21) with yerrorbars pt 7 ps 1.0 lc rgb colour(k) title delta_title(k), \
+     for [k=0:n_delta-1] 'points.dat' index k using 2:($22 > 0 ? $22 : NaN):(lower($22, $23)):($22 + $23) with yerrorbars pt 9 ps 1.4 lc rgb colour(k) notitle, \
+     NaN with points pt 7 ps 1.0 lc 'black' title 'first transition', \
+     NaN with points pt 9 ps 1.4 lc 'black' title 'second transition'
 )";
 }
 
@@ -346,25 +415,25 @@ width = 1100; height = 800
 load 'common.gp'
 load 'values.gp'
 set output 'figS4_furnas.png'
-set title sprintf('Furnas 2D limits ({/Symbol f}_{mono} = %.4f) against the data (colour: {/Symbol d})', phi_mono)
+set title sprintf('Furnas 2D limits ({/Symbol f}_{mono} = %.4f) against the data', phi_mono)
 set xlabel 'X_S'
 set ylabel '{/Symbol f}_J'
 set xrange [0:1]
 set yrange [phi_lo - 0.01:furnas_hi + 0.01]
-set cbrange [delta_lo:delta_hi]
-set cblabel '{/Symbol d}'
 set arrow 1 from furnas_xs, graph 0 to furnas_xs, graph 1 nohead dt 3 lw 1.5 lc 'black'
 set label 1 sprintf('Furnas X_S^* = %.4f', furnas_xs) at furnas_xs, graph 0.05 offset 0.5, 0
 if (found) {
   set arrow 2 from xs_star, graph 0 to xs_star, graph 1 nohead dt 2 lw 1.5 lc 'red'
   set label 2 sprintf('emerging X_S^* = %.3f', xs_star) at xs_star, graph 0.10 offset 0.5, 0 tc 'red'
 }
-set key below horizontal maxrows 2 box
+set key below horizontal maxcols 4 box
 plot 'furnas.dat' using 1:4 with lines lw 2.5 lc 'black' title 'Furnas model', \
      'furnas.dat' using 1:2 with lines dt 3 lw 1.2 lc 'gray40' title '{/Symbol f}_{mono}/(1 - X_S)', \
      'furnas.dat' using 1:3 with lines dt 4 lw 1.2 lc 'gray40' title '{/Symbol f}_{mono}/({/Symbol f}_{mono} + (1 - {/Symbol f}_{mono}) X_S)', \
-     'points.dat' using 2:12:13:1 with yerrorbars pt 7 ps 1.0 lc palette title 'first transition', \
-     'points.dat' using 2:14:15:1 with yerrorbars pt 9 ps 1.4 lc palette title 'second transition'
+     for [k=0:n_delta-1] 'points.dat' index k using 2:12:13 with yerrorbars pt 7 ps 1.0 lc rgb colour(k) title delta_title(k), \
+     for [k=0:n_delta-1] 'points.dat' index k using 2:14:15 with yerrorbars pt 9 ps 1.4 lc rgb colour(k) notitle, \
+     NaN with points pt 7 ps 1.0 lc 'black' title 'first transition', \
+     NaN with points pt 9 ps 1.4 lc 'black' title 'second transition'
 )";
 }
 
@@ -382,20 +451,23 @@ std::vector<DiagramFigure> figures(const std::string& backbone) {
        "black dashed: the emerging point; magenta crosses and diamond: the local minima "
        "outside the two-transition region and the maximum."},
       {"fig1b_phi_vs_xs.gp", "fig1b_phi_vs_xs.png", "Fig. 1b: phi_J against X_S",
-       "For each size ratio (colour), the interpolated first-transition line (solid), the "
+       "For each size ratio (one colour each, named in the key), the interpolated "
+       "first-transition line (solid), the "
        "measured first (circles) and second (triangles, dashed) transitions with standard "
        "deviations over realisations; dashed vertical: X_S* of the emerging point."},
       {"fig2_fractions.gp", "fig2_fractions.png", "Fig. 2: backbone fractions",
        "Interpolated fractions of large (a) and small (b) disks in the " + backbone +
-           " at the first transition, and (c) the residual n_S2 - n_S1 at the second (0 where a "
-           "run found one "
-           "transition); white dashed: the emerging point."},
+           " at the first transition, and (c) the residual n_S2 - n_S1 at the second as one "
+           "flat cell per grid point, not interpolated (averaged over the realisations, 0 for "
+           "a run with one transition; red triangles: a majority found two); white dashed: the "
+           "emerging point."},
       {"figS3_overlap.gp", "figS3_overlap.png", "Fig. S3: mean overlap",
        "<alpha> at the first (circles) and second (triangles) transitions against X_S, "
-       "coloured by delta, standard deviations over realisations (a lower bar is held at "
+       "one colour per delta, standard deviations over realisations (a lower bar is held at "
        "a tenth of the mean on the log scale); dashed: X_S*."},
       {"figS4_furnas.gp", "figS4_furnas.png", "Fig. S4: Furnas limits",
-       "Measured phi_J of both transitions for every size ratio against Furnas' 2D model "
+       "Measured phi_J of both transitions for every size ratio (one colour each) against "
+       "Furnas' 2D model "
        "(black: the large-disk limit below the crossing, the mixed limit above; grey: each "
        "limit continued); dotted: the Furnas crossing, red dashed: the emerging X_S*."},
   };
@@ -405,13 +477,21 @@ std::map<std::string, std::string> figure_files(const DiagramInput& input,
                                                 const DiagramAnalysis& a) {
   std::string iso_labels;
   std::map<std::string, std::string> files = {
-      {"points.dat", points_dat(input, a)}, {"surface.dat", surface_dat(a)},
-      {"slices.dat", slices_dat(a)},        {"iso.dat", iso_dat(a, iso_labels)},
-      {"furnas.dat", furnas_dat(a)},        {"features.dat", features_dat(a)},
-      {"values.gp", values_gp(a)},          {"common.gp", common_gp},
-      {"fig1a_surface.gp", fig1a_gp()},     {"fig1c_map.gp", fig1c_gp()},
-      {"fig1b_phi_vs_xs.gp", fig1b_gp()},   {"fig2_fractions.gp", fig2_gp(input.backbone)},
-      {"figS3_overlap.gp", figs3_gp()},     {"figS4_furnas.gp", figs4_gp()},
+      {"points.dat", points_dat(input, a)},
+      {"surface.dat", surface_dat(a)},
+      {"slices.dat", slices_dat(a)},
+      {"cells.dat", cells_dat(a)},
+      {"iso.dat", iso_dat(a, iso_labels)},
+      {"furnas.dat", furnas_dat(a)},
+      {"features.dat", features_dat(a)},
+      {"values.gp", values_gp(a)},
+      {"common.gp", common_gp},
+      {"fig1a_surface.gp", fig1a_gp()},
+      {"fig1c_map.gp", fig1c_gp()},
+      {"fig1b_phi_vs_xs.gp", fig1b_gp()},
+      {"fig2_fractions.gp", fig2_gp(input.backbone)},
+      {"figS3_overlap.gp", figs3_gp()},
+      {"figS4_furnas.gp", figs4_gp()},
   };
   files["iso_labels.dat"] = iso_labels;
   return files;

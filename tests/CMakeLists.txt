@@ -44,6 +44,7 @@ set_tests_properties(python_ase_xyz PROPERTIES ENVIRONMENT "BIJAM_EXECUTABLE=$<T
 # The default build against one for another instruction set (builds bijam again).
 add_test(NAME reproducible_across_instruction_sets
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDEFAULT_BIJAM=$<TARGET_FILE:bijam>
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/x86-64-v3 -P
+                 "-DTHIS_ARCH=${BIJAM_ARCH}" -DTHIS_FP_CONTRACT=${BIJAM_FP_CONTRACT}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/reproducible -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_build/check.cmake)
 set_tests_properties(reproducible_across_instruction_sets PROPERTIES LABELS validation)

@@ -133,6 +133,9 @@ TEST_CASE("Two small real sweeps, and a run file against a sweep", "[compare][cl
   REQUIRE(one.status == 0);
   CHECK_THAT(one.out, Catch::Contains("1 common grid point(s), 0 only in A, 3 only in B"));
   CHECK(table_rows(slurp(work.path / "cross" / "report.md")).size() == 1);
+  // The zero line is plotted as a curve, so autoscaling keeps it in range.
+  CHECK_THAT(slurp(work.path / "cross" / "delta_phi.gp"),
+             Catch::Contains("plot 0 with lines lt -1 lw 1 notitle"));
 }
 
 TEST_CASE("Planted differences are reported, worst first", "[compare][cli]") {

@@ -213,6 +213,40 @@ TEST_CASE("the diagram of a planted sweep finds the planted emerging point", "[d
   CHECK_THAT(report, Catch::Contains("filled harmonically"));
   CHECK_THAT(report, Catch::Contains("delta = 0.35, X_S = 0.35"));
   CHECK_THAT(report, Catch::Contains("0123456789abcdef"));
+
+  // Fig. 2c draws n_S2 - n_S1 as flat cells of the measured values (0.6 in the planted
+  // region, 0 outside, none for the failed point), never a value between them.
+  std::istringstream cells(read(w / "r/cells.dat"));
+  std::size_t region = 0, outside = 0, absent = 0;
+  for (std::string line; std::getline(cells, line);) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream row(line);
+    std::string delta, xs, fn, dn;
+    row >> delta >> xs >> fn >> dn;
+    INFO(line);
+    if (dn == "NaN")
+      ++absent;
+    else if (std::stod(dn) == 0.6)
+      ++region;
+    else {
+      CHECK(std::stod(dn) == 0.0);
+      ++outside;
+    }
+  }
+  // Every cell is written as its four corners: 16 region points, 39 others, 1 failed.
+  CHECK(region == 4 * 16);
+  CHECK(outside == 4 * 39);
+  CHECK(absent == 4 * 1);
+  const std::string fig2 = read(w / "r/fig2_fractions.gp");
+  CHECK_THAT(fig2, Catch::Contains("splot 'cells.dat' using 2:1:4 with pm3d"));
+  CHECK_THAT(fig2, !Catch::Contains("using 2:1:7"));
+  // Fig. 1b: one colour per size ratio, no continuous palette; labels kept inside.
+  const std::string fig1b = read(w / "r/fig1b_phi_vs_xs.gp");
+  CHECK_THAT(fig1b, Catch::Contains("lc rgb colour(k)"));
+  CHECK_THAT(fig1b, !Catch::Contains("palette"));
+  CHECK_THAT(read(w / "r/values.gp"),
+             Catch::Contains("deltas = \"0.1 0.15 0.2 0.25 0.3 0.35 0.4\""));
 }
 
 TEST_CASE("bad diagram input is refused and leaves no report", "[diagram][cli]") {

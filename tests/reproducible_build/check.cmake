@@ -1,27 +1,49 @@
-# ctest (label validation, it builds bijam a second time): the default, portable
+# ctest (label validation, it builds bijam once or twice more): the default, portable
 # build and a build for another instruction set (-march=x86-64-v3: AVX2, FMA) give
-# bit-identical phi_J1 and phi_J2 for a few seeds. The default build contracts no
-# multiply-adds (-ffp-contract=off), so the instruction set may change how fast the
-# arithmetic runs, not what it gives.
-# Arguments: -DSOURCE_DIR= -DDEFAULT_BIJAM= (the default build's bijam) -DWORK= (scratch)
+# bit-identical phi_J1 and phi_J2 (and n_L1, n_S1, P1, the force-evaluation count)
+# for a few seeds. The default build contracts no multiply-adds (-ffp-contract=off),
+# so the instruction set may change how fast the arithmetic runs, not what it gives.
+# A test folder configured otherwise (-DBIJAM_ARCH=native, or with contraction)
+# builds the default configuration too, so the check is always of the default build.
+# Arguments: -DSOURCE_DIR= -DDEFAULT_BIJAM= (this build's bijam) -DTHIS_ARCH=
+# -DTHIS_FP_CONTRACT= (this build's BIJAM_ARCH, BIJAM_FP_CONTRACT) -DWORK= (scratch)
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake_step.cmake)
 
-step("configuring the x86-64-v3 build" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK} -G Ninja
-     -DCMAKE_BUILD_TYPE=Release -DBIJAM_ARCH=x86-64-v3 -DBIJAM_FP_CONTRACT=OFF
-     -DBIJAM_BUILD_TESTS=OFF)
-step("building the x86-64-v3 build" ${CMAKE_COMMAND} --build ${WORK} --target bijam)
-foreach(seed 1 2 3)
-  set(args run --delta 0.5 --xs 0.2 -N 64 --seed ${seed} --quiet --json)
-  step("the default build, seed ${seed}" ${DEFAULT_BIJAM} ${args})
+function(build_bijam what dir)
+  step("configuring the ${what} build" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${dir} -G Ninja
+       -DCMAKE_BUILD_TYPE=Release -DBIJAM_BUILD_TESTS=OFF ${ARGN})
+  step("building the ${what} build" ${CMAKE_COMMAND} --build ${dir} --target bijam)
+endfunction()
+
+if("${THIS_ARCH}" STREQUAL "" AND NOT THIS_FP_CONTRACT)
+  set(default_bijam ${DEFAULT_BIJAM})
+else()
+  message(STATUS "this build is -march=${THIS_ARCH}, contraction ${THIS_FP_CONTRACT}: "
+                 "building the default one")
+  build_bijam("default" ${WORK}/default "-DBIJAM_ARCH=" -DBIJAM_FP_CONTRACT=OFF)
+  set(default_bijam ${WORK}/default/bijam)
+endif()
+build_bijam("x86-64-v3" ${WORK}/x86-64-v3 -DBIJAM_ARCH=x86-64-v3 -DBIJAM_FP_CONTRACT=OFF)
+
+# Three one-transition packings and two deep in the two-transition region.
+foreach(case "0.5;0.2;64;1" "0.5;0.2;64;2" "0.5;0.2;64;3" "0.1;0.05;200;1" "0.1;0.05;200;2")
+  list(GET case 0 delta)
+  list(GET case 1 xs)
+  list(GET case 2 n)
+  list(GET case 3 seed)
+  set(args run --delta ${delta} --xs ${xs} -N ${n} --seed ${seed} --quiet --json)
+  step("the default build, ${args}" ${default_bijam} ${args})
   set(a "${step_output}")
-  step("the x86-64-v3 build, seed ${seed}" ${WORK}/bijam ${args})
+  step("the x86-64-v3 build, ${args}" ${WORK}/x86-64-v3/bijam ${args})
   set(b "${step_output}")
   foreach(key phi_J1 phi_J2 n_L1 n_S1 P1 force_evaluations)
     string(JSON va ERROR_VARIABLE ea GET "${a}" ${key})
     string(JSON vb ERROR_VARIABLE eb GET "${b}" ${key})
     if(NOT "${va}" STREQUAL "${vb}")
-      message(FATAL_ERROR "seed ${seed}: ${key} = ${va} (default) but ${vb} (x86-64-v3)")
+      message(FATAL_ERROR "delta ${delta}, X_S ${xs}, seed ${seed}: ${key} = ${va} (default) but ${vb} (x86-64-v3)")
     endif()
   endforeach()
-  message(STATUS "seed ${seed}: identical")
+  string(JSON phi1 GET "${a}" phi_J1)
+  string(JSON phi2 ERROR_VARIABLE none GET "${a}" phi_J2)
+  message(STATUS "delta ${delta}, X_S ${xs}, N ${n}, seed ${seed}: identical (phi_J1 = ${phi1}, phi_J2 = ${phi2})")
 endforeach()
