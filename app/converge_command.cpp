@@ -111,10 +111,9 @@ PassThrough split_run_options(const std::vector<std::string>& extras) {
       bad("--seed: give the seeds of a study with --seeds, e.g. --seeds 1-3");
     if (name == "--rate")
       bad("--rate: give the DEM rates of a study with --rates, e.g. --rates 1e-3,3e-4,1e-4");
-    const std::string& group = o->get_group();
-    std::vector<std::string>& to = group.find("--backend fire") != std::string::npos  ? p.fire
-                                   : group.find("--backend dem") != std::string::npos ? p.dem
-                                                                                      : p.common;
+    // A study of both backends: FIRE's own options go to its runs, DEM's to its.
+    const std::string owner = options.backend_of(o);
+    std::vector<std::string>& to = owner == "fire" ? p.fire : owner == "dem" ? p.dem : p.common;
     for (const std::string& v : o->results()) {
       to.push_back(name);
       to.push_back(v);

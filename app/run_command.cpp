@@ -189,6 +189,15 @@ RunOptions::RunOptions(CLI::App& cmd) {
     backends_.push_back({b, b->add_options ? b->add_options(cmd) : nullptr});
 }
 
+std::string RunOptions::backend_of(const CLI::Option* o) const {
+  for (const auto& [backend, options] : backends_)
+    if (options)
+      for (const CLI::Option* own : options->options())
+        if (own == o)
+          return backend->name;
+  return {};
+}
+
 RunSpec RunOptions::spec() const {
   RunSpec s;
   s.request = defaults_;

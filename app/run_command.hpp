@@ -28,6 +28,8 @@ public:
   const std::string& init_note() const { return init_note_; }
   // The --init file, empty if none: an input no output may replace.
   const std::string& init_path() const { return init_; }
+  // The backend whose own option `o` is, empty for an option every backend reads.
+  std::string backend_of(const CLI::Option* o) const;
 
 private:
   RunRequest defaults_; // bound to the options: holds the parsed values afterwards
