@@ -142,6 +142,15 @@ void compare_with_fire(ConvergenceLine& line, const ConvergenceStudy& study,
   }
 }
 
+// x ± e with four decimals, the error in two significant digits when it is below
+// their resolution: a one-seed difference carries only the phi resolution (~3e-5),
+// which "± 0.0000" would hide.
+std::string pm4(double x, double e, bool sign = false) {
+  const std::string value = sign ? fmt::format("{:+.4f}", x) : fmt::format("{:.4f}", x);
+  return value +
+         (std::isfinite(e) && e < 5e-5 ? fmt::format(" ± {:.1e}", e) : fmt::format(" ± {:.4f}", e));
+}
+
 std::string verdict_of(const ConvergenceLine& l, const ConvergenceOptions& opt) {
   const RateRow* slowest = nullptr;
   for (const RateRow& r : l.rates)
@@ -161,17 +170,17 @@ std::string verdict_of(const ConvergenceLine& l, const ConvergenceOptions& opt) 
     const double x = l.difference, e = l.difference_error;
     switch (l.agreement) {
     case Agreement::Agree:
-      v = fmt::format("agree within 2 sigma (DEM - FIRE = {:+.4f} ± {:.4f})", x, e);
+      v = fmt::format("agree within 2 sigma (DEM - FIRE = {})", pm4(x, e, true));
       break;
     case Agreement::WithinTolerance:
-      v = fmt::format("agree within tolerance {:g} (DEM - FIRE = {:+.4f} ± {:.4f})", opt.tolerance,
-                      x, e);
+      v = fmt::format("agree within tolerance {:g} (DEM - FIRE = {})", opt.tolerance,
+                      pm4(x, e, true));
       break;
     case Agreement::Above:
-      v = fmt::format("DEM above FIRE by {:.4f} ± {:.4f}", x, e);
+      v = fmt::format("DEM above FIRE by {}", pm4(x, e));
       break;
     case Agreement::Below:
-      v = fmt::format("DEM below FIRE by {:.4f} ± {:.4f}", -x, e);
+      v = fmt::format("DEM below FIRE by {}", pm4(-x, e));
       break;
     case Agreement::Unknown:
       v = "no comparison";
@@ -186,18 +195,17 @@ std::string verdict_of(const ConvergenceLine& l, const ConvergenceOptions& opt) 
   const RateFit& f = l.fit;
   if (f.established && f.outcome == RateOutcome::Flat)
     v += l.fire.count > 0
-             ? fmt::format("; no significant rate dependence: rate->0 value {:.4f} ± "
-                           "{:.4f} (weighted mean), minus FIRE {:+.4f} ± {:.4f}",
-                           f.limit, l.limit_error, l.limit_difference, l.limit_difference_error)
-             : fmt::format("; no significant rate dependence: rate->0 value {:.4f} ± "
-                           "{:.4f} (weighted mean)",
-                           f.limit, l.limit_error);
+             ? fmt::format("; no significant rate dependence: rate->0 value {} (weighted "
+                           "mean), minus FIRE {}",
+                           pm4(f.limit, l.limit_error),
+                           pm4(l.limit_difference, l.limit_difference_error, true))
+             : fmt::format("; no significant rate dependence: rate->0 value {} (weighted mean)",
+                           pm4(f.limit, l.limit_error));
   else if (f.established)
     v += l.fire.count > 0
-             ? fmt::format("; rate->0 limit {:.4f} ± {:.4f}, limit - FIRE = {:+.4f} "
-                           "± {:.4f}",
-                           f.limit, l.limit_error, l.limit_difference, l.limit_difference_error)
-             : fmt::format("; rate->0 limit {:.4f} ± {:.4f}", f.limit, l.limit_error);
+             ? fmt::format("; rate->0 limit {}, limit - FIRE = {}", pm4(f.limit, l.limit_error),
+                           pm4(l.limit_difference, l.limit_difference_error, true))
+             : fmt::format("; rate->0 limit {}", pm4(f.limit, l.limit_error));
   else if (f.outcome == RateOutcome::Insufficient)
     v += f.points == 1 ? "; one rate: no rate dependence measured" : "";
   else if (f.outcome == RateOutcome::Flat)
