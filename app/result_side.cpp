@@ -35,6 +35,8 @@ CrosscheckRun run_of(const TableRow& r) {
                       : 0;
   c.phi_j1 = r.number("phi_J1");
   c.phi_j2 = r.number("phi_J2");
+  // Files written before the window median store only the state's own n_S1.
+  c.n_s1 = std::isfinite(r.number("n_S1_window")) ? r.number("n_S1_window") : r.number("n_S1");
   return c;
 }
 

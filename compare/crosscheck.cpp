@@ -59,9 +59,12 @@ CrosscheckCell cell_of(const Group& g) {
       c.phi_j1.emplace_back(r->seed, r->phi_j1);
     if (r->transitions == 2 && std::isfinite(r->phi_j2))
       c.phi_j2.emplace_back(r->seed, r->phi_j2);
+    if (r->transitions >= 1 && std::isfinite(r->n_s1))
+      c.n_s1.emplace_back(r->seed, r->n_s1);
   }
   c.j1 = stat_of(c.phi_j1);
   c.j2 = stat_of(c.phi_j2);
+  c.ns1 = stat_of(c.n_s1);
   return c;
 }
 

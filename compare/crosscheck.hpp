@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct CrosscheckRun {
   bool finished = false; // false: the run failed
   int transitions = 0;
   double phi_j1 = 0.0, phi_j2 = 0.0; // NaN where absent
+  // n_S at phi_J1 as the second-transition rule reads it (the window median);
+  // NaN where absent.
+  double n_s1 = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One input file.
@@ -36,7 +40,8 @@ struct CrosscheckSide {
 struct CrosscheckCell {
   std::size_t runs = 0, failed = 0, two = 0; // finished runs, failed ones, with two transitions
   SeedValues phi_j1, phi_j2, transitions;    // per seed (transitions as a number)
-  SeedStat j1, j2;
+  SeedValues n_s1;                           // per seed, where the run has it
+  SeedStat j1, j2, ns1;
 };
 
 // A difference A - B with its one-sigma error (NaN when it cannot be estimated).

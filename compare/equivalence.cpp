@@ -42,9 +42,21 @@ RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o) {
                                       "transition)"
                                     : "");
     }
+    // n_S1 near n_S* decides the count by a few small disks either way.
+    std::string ns;
+    if (p.a.ns1.count > 0 && p.b.ns1.count > 0) {
+      const bool near = std::fabs(p.a.ns1.mean - o.ns_threshold) <= o.ns_margin ||
+                        std::fabs(p.b.ns1.mean - o.ns_threshold) <= o.ns_margin;
+      ns = fmt::format("; n_S1 DEM {:.2f}, FIRE {:.2f} against n_S* = {:g}{}", p.a.ns1.mean,
+                       p.b.ns1.mean, o.ns_threshold,
+                       near ? " (within " + fmt::format("{:g}", o.ns_margin) +
+                                  " of it: a borderline second transition)"
+                            : "");
+    }
     why.push_back(fmt::format("transition counts differ: DEM {}, FIRE {}; the second transition "
-                              "is {}'s only{}",
-                              count_text(p.a), count_text(p.b), dem_two ? "DEM" : "FIRE", edge));
+                              "is {}'s only{}{}",
+                              count_text(p.a), count_text(p.b), dem_two ? "DEM" : "FIRE", edge,
+                              ns));
   }
   if (!p.j1.present)
     why.push_back("phi_J1 missing on one side (a failed or never-jammed run)");

@@ -16,6 +16,10 @@ struct EquivalenceOptions {
   double phi_tolerance = 0.002;   // |DEM - FIRE| of phi_J1 at or below this agrees...
   double sigmas = 2.0;            // ...and so does one within this many standard errors
   double required_fraction = 0.9; // of the points, for the overall verdict
+  // n_S* of the second-transition rule the files were analysed with: a count
+  // mismatch where n_S1 lies within ns_margin of it is named borderline.
+  double ns_threshold = 0.6;
+  double ns_margin = 0.1;
 };
 
 // One DEM regime against FIRE at one grid point.

@@ -199,7 +199,8 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
   s += fmt::format(
       "\n## Method\n\n"
       "Both backends locate the transitions with the same code (backbone/transitions): "
-      "phi_J1 is the lowest phi of the decompression branch whose rigid cluster is non-empty "
+      "phi_J1 is the lowest phi of the decompression branch whose rigid cluster holds at least "
+      "--min-nl of the large disks (default 0.5, the midpoint of the n_L jump) "
       "and whose mechanical signal (FIRE: minimised energy per disk; DEM: pressure) is above "
       "its threshold; phi_J2 where n_S reaches n_S*. FIRE brackets phi_J1 to its "
       "--j1-resolution by bisection; DEM resolves it to its sample spacing. A point's "

@@ -95,3 +95,25 @@ TEST_CASE("equivalence: a difference within two standard errors agrees", "[equiv
   CHECK_FALSE(equivalence(f, d, nullptr, strict).points[0].overdamped_verdict.j1_agree);
   CHECK_FALSE(e.has_paper);
 }
+
+TEST_CASE("equivalence: a count mismatch with n_S1 near n_S* is named borderline",
+          "[equivalence]") {
+  // FIRE: one transition with n_S1 = 0.65 (small disks already in the cluster);
+  // DEM: two with n_S1 = 0.55. Both lie within 0.1 of n_S* = 0.6.
+  auto with_ns1 = [](CrosscheckRun r, double ns1) {
+    r.n_s1 = ns1;
+    return r;
+  };
+  const CrosscheckSide f = side("fire", {with_ns1(run(0.2, 0.1, 1, 1, 0.88), 0.65)});
+  const CrosscheckSide d = side("dem", {with_ns1(run(0.2, 0.1, 1, 2, 0.881, 0.9), 0.55)});
+  const RegimeVerdict near = equivalence(f, d, nullptr).points[0].overdamped_verdict;
+  CHECK_FALSE(near.counts_agree);
+  CHECK_THAT(near.verdict, Catch::Contains("n_S1 DEM 0.55, FIRE 0.65") &&
+                               Catch::Contains("borderline second transition"));
+  // Far from n_S* (0.2 and 0.9), the cause is not the threshold's edge.
+  const CrosscheckSide f2 = side("fire", {with_ns1(run(0.2, 0.1, 1, 1, 0.88), 0.9)});
+  const CrosscheckSide d2 = side("dem", {with_ns1(run(0.2, 0.1, 1, 2, 0.881, 0.9), 0.2)});
+  const RegimeVerdict far = equivalence(f2, d2, nullptr).points[0].overdamped_verdict;
+  CHECK_THAT(far.verdict, Catch::Contains("n_S1 DEM 0.20, FIRE 0.90"));
+  CHECK_THAT(far.verdict, !Catch::Contains("borderline second transition"));
+}
