@@ -50,8 +50,13 @@ public:
                        "minimiser of the decompression branch and bisections (default: the same "
                        "as --minimiser)")
             ->group(group),
-        backend_option(cmd, group, "--ftol", fire.minimisation.force_tolerance,
-                       "converged when max_i |F_i| is below this (> 0)"),
+        ftol_ = backend_option(cmd, group, "--ftol", fire.minimisation.force_tolerance,
+                               "absolute tolerance: converged when max_i |F_i| is below this "
+                               "(> 0); given alone, it switches the relative one off"),
+        ftol_relative_ = backend_option(
+            cmd, group, "--ftol-relative", fire.minimisation.relative_force_tolerance,
+            "relative tolerance: converged when max_i |F_i| is below this times the typical "
+            "contact force (the virial per contact), in [0, 1); 0 uses --ftol"),
         backend_option(cmd, group, "--max-iterations", max_iterations_,
                        "iterations after which a minimisation counts as not converged (>= 1)"),
         backend_option(cmd, group, "--phi-step", fire.phi_step,
@@ -85,6 +90,15 @@ public:
     f.above_points = static_cast<std::size_t>(above_points_);
     if (!(f.minimisation.force_tolerance > 0.0))
       bad(fmt::format("--ftol = {} must be positive", f.minimisation.force_tolerance));
+    if (!(f.minimisation.relative_force_tolerance >= 0.0 &&
+          f.minimisation.relative_force_tolerance < 1.0))
+      bad(fmt::format("--ftol-relative = {} must lie in [0, 1)",
+                      f.minimisation.relative_force_tolerance));
+    if (ftol_->count() > 0 && ftol_relative_->count() > 0 &&
+        f.minimisation.relative_force_tolerance > 0.0)
+      bad("--ftol and --ftol-relative > 0 exclude each other: give one of the two tolerances");
+    if (ftol_->count() > 0 && ftol_relative_->count() == 0)
+      f.minimisation.relative_force_tolerance = 0.0;
     if (max_iterations_ < 1 || max_iterations_ > max_minimiser_iterations)
       bad(fmt::format("--max-iterations = {} must lie in [1, {}]", max_iterations_,
                       max_minimiser_iterations));
@@ -108,6 +122,7 @@ private:
   std::string protocol_ = fire_protocol_names.name(FireSettings{}.protocol);
   std::int64_t above_points_ = 0;
   std::int64_t max_iterations_ = 0;
+  CLI::Option *ftol_ = nullptr, *ftol_relative_ = nullptr;
   std::vector<CLI::Option*> options_;
 };
 

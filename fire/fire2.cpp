@@ -99,7 +99,6 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
   Packing& packing = landscape.packing();
   const std::size_t n = packing.size();
   const std::size_t dofs = 2 * n;
-  const double force_tol2 = s.force_tolerance * s.force_tolerance;
   const double energy_floor = s.energy_floor_per_particle * static_cast<double>(n);
 
   MinimiserReport report;
@@ -132,10 +131,11 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
       report.status = fmt::format("stopped: non-finite energy or force after {} steps", step);
       break;
     }
-    if (max_force2 < force_tol2) {
+    const double force_tolerance = force_tolerance_at(s, summary);
+    if (max_force2 < force_tolerance * force_tolerance) {
       report.converged = true;
       report.status =
-          fmt::format("converged: max force below {:.3g} after {} steps", s.force_tolerance, step);
+          fmt::format("converged: max force below {:.3g} after {} steps", force_tolerance, step);
       break;
     }
     if (summary.energy < energy_floor) {

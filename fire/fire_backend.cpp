@@ -38,6 +38,10 @@ void check_settings(const RunRequest& r, const FireSettings& s) {
   if (!(s.minimisation.force_tolerance > 0.0))
     throw InputError(
         fmt::format("force tolerance = {} must be positive", s.minimisation.force_tolerance));
+  if (!(s.minimisation.relative_force_tolerance >= 0.0 &&
+        s.minimisation.relative_force_tolerance < 1.0))
+    throw InputError(fmt::format("relative force tolerance = {} must lie in [0, 1)",
+                                 s.minimisation.relative_force_tolerance));
 }
 
 void record_parameters(ProtocolRun& run, const FireSettings& s) {
@@ -62,6 +66,7 @@ void record_parameters(ProtocolRun& run, const FireSettings& s) {
     p.set("above_max", s.above_max);
   }
   p.set("force_tolerance", s.minimisation.force_tolerance);
+  p.set("relative_force_tolerance", s.minimisation.relative_force_tolerance);
   p.set("energy_floor_per_particle",
         std::max(s.minimisation.energy_floor_per_particle,
                  unjammed_floor_fraction * r.locator.energy_threshold));

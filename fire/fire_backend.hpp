@@ -27,7 +27,12 @@ struct FireSettings {
   // The decompression from one jammed state is what phi_J is read from, so
   // swapping only this one checks that phi_J does not depend on the minimiser.
   std::string decompression_minimiser;
-  MinimiserSettings minimisation;
+  // Relative force tolerance 1e-5 (MinimiserSettings): with the absolute 1e-11,
+  // Hertz J1 states lacked 11-18 of the 2N' - 1 contacts of an isostatic
+  // backbone (mean over 10 seeds, N = 1000, three mixtures; up to 44); with 1e-5
+  // all 30 are isostatic or above, phi_J1 moves by less than its standard error,
+  // and a run costs 7-28 % more force evaluations (README, "Definitions").
+  MinimiserSettings minimisation{.relative_force_tolerance = 1e-5};
   double phi_step = 0.005;     // coarse step of the compression and decompression branches
   double j1_resolution = 1e-5; // bracket width on phi_J1 after bisection
   double j2_resolution = 1e-4; // bracket width on phi_J2 after bisection

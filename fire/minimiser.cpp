@@ -32,6 +32,15 @@ Registry& registry() {
 
 } // namespace
 
+double force_tolerance_at(const MinimiserSettings& s, const ForceSummary& forces) {
+  double tolerance = s.force_tolerance;
+  if (s.relative_force_tolerance > 0.0)
+    tolerance = forces.contacts > 0 ? s.relative_force_tolerance * forces.virial /
+                                          static_cast<double>(forces.contacts)
+                                    : 0.0; // no contact: only the energy floor ends it
+  return std::max(tolerance, s.force_tolerance_floor);
+}
+
 bool register_minimiser(const std::string& name, MinimiserFactory factory) {
   if (name.empty() || !factory)
     return false;

@@ -12,11 +12,18 @@
 namespace bijam {
 
 struct MinimiserSettings {
-  // Converged when the largest net force on any disk, |F_i|, is below this
-  // (units: k d_L for harmonic, E* d_L^2 for Hertz).
-  // 1e-11 decides rigidity with a wide margin: a state at the 1e-16 energy
-  // threshold carries contact forces of order 1e-8 (harmonic) to 1e-10 (Hertz).
+  // Converged when the largest net force on any disk, max_i |F_i|, is below
+  // relative_force_tolerance times the typical contact force of the state (its
+  // virial per contact, W / N_c in units of d_L: the mean contact force weighted
+  // by contact length), or, with relative_force_tolerance = 0, below the
+  // absolute force_tolerance (units: k d_L for harmonic, E* d_L^2 for Hertz).
+  // An absolute tolerance is 1e-9 of the contact forces far above jamming and
+  // only 1e-3 of them at the 1e-16 energy threshold, where the J1 state's
+  // contact count is decided; a relative one asks the same of every state.
   double force_tolerance = 1e-11;
+  double relative_force_tolerance = 0.0;
+  // No tolerance is taken below this (the driver sets it to the round-off floor).
+  double force_tolerance_floor = 0.0;
   // Also converged when the energy per disk is below this: the state is then
   // unjammed by many orders of magnitude and further descent changes nothing.
   double energy_floor_per_particle = 1e-30;
@@ -46,6 +53,9 @@ bool register_minimiser(const std::string& name, MinimiserFactory factory);
 // Throws InputError naming the allowed minimisers for an unknown name.
 std::unique_ptr<Minimiser> make_minimiser(std::string_view name);
 std::vector<std::string> minimiser_names();
+
+// The max_i |F_i| below which a state with these force totals is converged.
+double force_tolerance_at(const MinimiserSettings& s, const ForceSummary& forces);
 
 // max_i |F_i| of an interleaved force vector.
 double max_particle_force(const std::vector<double>& force);

@@ -32,7 +32,7 @@ nlopt::algorithm algorithm_of(NloptMethod m) {
 struct Objective {
   EnergyLandscape* landscape = nullptr;
   nlopt::opt* opt = nullptr;
-  double force_tolerance = 0.0;
+  const MinimiserSettings* settings = nullptr;
   double energy_floor = 0.0; // total
   std::size_t max_evaluations = 0;
   // Luksan's codes stop once the largest gradient component is below a fixed
@@ -48,6 +48,7 @@ struct Objective {
   std::vector<double> best_pos;
   double best_energy = std::numeric_limits<double>::infinity();
   double best_max_force = std::numeric_limits<double>::infinity();
+  double best_tolerance = 0.0; // the force tolerance at best_pos
   std::exception_ptr error;
 
   // Evaluates packing().pos and keeps it if it is the best point so far.
@@ -55,13 +56,15 @@ struct Objective {
     const ForceSummary s = landscape->evaluate(force);
     ++evaluations;
     const double max_force = max_particle_force(force);
-    const bool meets = max_force < force_tolerance || s.energy < energy_floor;
+    const double tolerance = force_tolerance_at(*settings, s);
+    const bool meets = max_force < tolerance || s.energy < energy_floor;
     // Line searches may probe further points after the stop was asked for; the
     // first converged point is the one returned.
     if (!converged && (meets || s.energy < best_energy)) {
       best_pos = landscape->packing().pos;
       best_energy = s.energy;
       best_max_force = max_force;
+      best_tolerance = tolerance;
       converged = meets;
     }
     return s.energy;
@@ -121,7 +124,7 @@ MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const Minim
   const std::size_t dofs = packing.pos.size();
   Objective o;
   o.landscape = &landscape;
-  o.force_tolerance = s.force_tolerance;
+  o.settings = &s;
   o.energy_floor = s.energy_floor_per_particle * static_cast<double>(packing.size());
   o.max_evaluations = std::max<std::size_t>(s.max_iterations, 1);
   o.evaluate();
@@ -184,8 +187,8 @@ MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const Minim
                                         o.evaluations, runs, last_stop);
   if (o.converged)
     report.status =
-        o.best_max_force < s.force_tolerance
-            ? fmt::format("converged: max force below {:.3g} {}", s.force_tolerance, where)
+        o.best_max_force < o.best_tolerance
+            ? fmt::format("converged: max force below {:.3g} {}", o.best_tolerance, where)
             : fmt::format("converged: energy per particle below {:.3g} {}",
                           s.energy_floor_per_particle, where);
   else if (o.evaluations >= o.max_evaluations)
@@ -195,7 +198,7 @@ MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const Minim
   else
     report.status = fmt::format("not converged: NLopt made no further progress, max force {:.3g} "
                                 "above {:.3g} {}",
-                                o.best_max_force, s.force_tolerance, where);
+                                o.best_max_force, o.best_tolerance, where);
   return report;
 }
 

@@ -35,9 +35,8 @@ StateObservables QuasiStaticDriver::relax_at(double phi) {
   packing_->set_phi(phi);
   landscape_.neighbours().update(*packing_);
   MinimiserSettings settings = settings_;
-  settings.force_tolerance =
-      std::max(settings.force_tolerance,
-               round_off_force(*packing_, landscape_.neighbours(), landscape_.law()));
+  settings.force_tolerance_floor =
+      round_off_force(*packing_, landscape_.neighbours(), landscape_.law());
   const MinimiserReport report = minimiser_->minimise(landscape_, settings);
   ++minimisations_;
   if (!report.converged) {

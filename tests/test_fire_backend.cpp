@@ -73,7 +73,7 @@ TEST_CASE("FIRE and L-BFGS agree on phi_J1, and it is converged in the force tol
   FireSettings lbfgs;
   lbfgs.decompression_minimiser = "lbfgs";
   FireSettings tight;
-  tight.minimisation.force_tolerance = fire.minimisation.force_tolerance / 100.0;
+  tight.minimisation.relative_force_tolerance = fire.minimisation.relative_force_tolerance / 100.0;
   const RunResult a = run_fire(request, fire);
   const RunResult b = run_fire(request, lbfgs);
   const RunResult c = run_fire(request, tight);

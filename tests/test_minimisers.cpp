@@ -284,3 +284,47 @@ TEST_CASE("FIRE's stable time step follows the Gershgorin bound", "[fire][minimi
   none.evaluate(force);
   CHECK(fire.stable_dt_start(none) == fire.parameters().dt_start);
 }
+
+TEST_CASE("the relative force tolerance scales with the typical contact force",
+          "[fire][minimiser]") {
+  MinimiserSettings s;
+  s.force_tolerance = 1e-11;
+  ForceSummary f;
+  f.virial = 3.0;
+  f.contacts = 6;
+  CHECK(force_tolerance_at(s, f) == 1e-11); // relative 0: the absolute one
+  s.relative_force_tolerance = 1e-6;
+  CHECK(force_tolerance_at(s, f) == Approx(0.5e-6)); // 1e-6 x W / N_c
+  s.force_tolerance_floor = 1e-3;
+  CHECK(force_tolerance_at(s, f) == 1e-3); // never below the floor
+  s.force_tolerance_floor = 0.0;
+  f.contacts = 0;
+  CHECK(force_tolerance_at(s, f) == 0.0); // no contact: only the energy floor ends it
+}
+
+TEST_CASE("with a relative tolerance FIRE and L-BFGS stop at the same fraction of the contact "
+          "forces, whatever their scale",
+          "[fire][minimiser]") {
+  // The same packing at two packing fractions: its contact forces differ by orders
+  // of magnitude, the converged residual relative to them does not.
+  const Composition c = composition_from_xs(1.0 / 1.4, 0.5, 50);
+  for (const std::string& m : {std::string("fire"), std::string("lbfgs")})
+    for (double phi : {0.86, 0.95}) {
+      INFO(m << " phi " << phi);
+      Packing p = random_packing(c, phi, 17);
+      EnergyLandscape landscape(p, Harmonic{}, default_skin(p));
+      MinimiserSettings s;
+      s.relative_force_tolerance = 1e-6;
+      s.max_iterations = 200'000;
+      const MinimiserReport r = minimiser(m)->minimise(landscape, s);
+      INFO(r.status);
+      REQUIRE(r.converged);
+      std::vector<double> force;
+      const ForceSummary at_end = landscape.evaluate(force);
+      REQUIRE(at_end.contacts > 0);
+      const double typical = at_end.virial / static_cast<double>(at_end.contacts);
+      CHECK(max_particle_force(force) < 1e-6 * typical);
+      // Not converged by a wide margin: the stop is where the criterion first holds.
+      CHECK(max_particle_force(force) > 1e-9 * typical);
+    }
+}
