@@ -78,6 +78,9 @@ TEST_CASE("every bad input of issue 2 gives exit 2, one line on stderr and no fi
       // tolerances and thresholds
       ok + " --ftol 0",
       ok + " --ftol -1e-12",
+      ok + " --ftol-relative 1",
+      ok + " --ftol-relative -1e-6",
+      ok + " --ftol 1e-12 --ftol-relative 1e-6",
       ok + " --j1-resolution 0",
       ok + " --j2-resolution -1",
       ok + " --phi-step 0",
