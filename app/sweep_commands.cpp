@@ -120,8 +120,8 @@ std::function<void(const std::string&)> progress_printer() {
     return [](const std::string& line) { std::cerr << line << std::endl; };
   auto open = std::make_shared<bool>(false);
   return [open](const std::string& line) {
-    const bool per_packing = line.find(" done, ") != std::string::npos &&
-                             line.find("already done") == std::string::npos;
+    const bool per_packing =
+        line.find(" done, ") != std::string::npos && line.find("already done") == std::string::npos;
     if (per_packing) {
       std::cerr << "\r\033[K" << line << std::flush;
       *open = true;
@@ -252,14 +252,19 @@ int TableCommand::execute() const {
           {p.backend, p.contact, std::to_string(p.n), cell(p.delta), cell(p.xs), cell(p.fn),
            std::to_string(p.runs), std::to_string(p.failed), std::to_string(p.two),
            p.phi_j1.count ? cell(p.phi_j1.mean, 7) : "",
-           p.phi_j1.count ? cell(p.phi_j1.std, 3) : "",
+           p.phi_j1.count > 1 ? cell(p.phi_j1.std, 3) : "",
            p.phi_j2.count ? cell(p.phi_j2.mean, 7) : "",
-           p.phi_j2.count ? cell(p.phi_j2.std, 3) : "", p.n_l1.count ? cell(p.n_l1.mean, 4) : "",
-           p.n_s1.count ? cell(p.n_s1.mean, 4) : "", p.n_s2.count ? cell(p.n_s2.mean, 4) : "",
-           p.dn_s.count ? cell(p.dn_s.mean, 4) : "", p.alpha1.count ? cell(p.alpha1.mean, 3) : "",
+           p.phi_j2.count > 1 ? cell(p.phi_j2.std, 3) : "",
+           p.n_l1.count ? cell(p.n_l1.mean, 4) : "", p.n_s1.count ? cell(p.n_s1.mean, 4) : "",
+           p.n_s2.count ? cell(p.n_s2.mean, 4) : "", p.dn_s.count ? cell(p.dn_s.mean, 4) : "",
+           p.alpha1.count ? cell(p.alpha1.mean, 3) : "",
            p.alpha2.count ? cell(p.alpha2.mean, 3) : ""});
+      // One value has no spread: its std is absent (empty, null), not 0.
       auto stat = [](const PointAverage::Stat& s) {
-        return s.count ? nlohmann::json{{"mean", s.mean}, {"std", s.std}, {"count", s.count}}
+        return s.count ? nlohmann::json{{"mean", s.mean},
+                                        {"std", s.count > 1 ? nlohmann::json(s.std)
+                                                            : nlohmann::json(nullptr)},
+                                        {"count", s.count}}
                        : nlohmann::json(nullptr);
       };
       array.push_back({{"backend", p.backend},

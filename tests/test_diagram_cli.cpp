@@ -305,3 +305,49 @@ TEST_CASE("bad diagram input is refused and leaves no report", "[diagram][cli]")
   CHECK(entries(w.path) ==
         std::vector<std::string>{"fake-gnuplot", "g.toml", "mine", "notes.txt", "planted.h5", "r"});
 }
+
+TEST_CASE("table --average: one run has no spread to print", "[diagram][cli]") {
+  // Two grid points: delta 0.3 with seeds 1 and 2, delta 0.6 with seed 1 only.
+  std::vector<bijam::TableRow> rows;
+  const double points[][3] = {{0.3, 1, 0.851}, {0.3, 2, 0.853}, {0.6, 1, 0.847}};
+  for (const auto& [delta, seed, phi] : points) {
+    bijam::TableRow r;
+    r.task = rows.size();
+    r.status = "ok";
+    r.values = {{"backend", std::string("fire")},
+                {"contact", std::string("hertz")},
+                {"delta", delta},
+                {"xs_requested", 0.2},
+                {"xs", 0.2},
+                {"fn", 0.5},
+                {"N", std::int64_t{64}},
+                {"seed", static_cast<std::uint64_t>(seed)},
+                {"transitions", std::int64_t{1}},
+                {"phi_J1", phi}};
+    rows.push_back(std::move(r));
+  }
+  bijam::SweepHeader h;
+  h.grid_text = "# planted by test_diagram_cli\n";
+  h.grid_hash = "0123456789abcdef";
+  h.grid_path = "planted.toml";
+  h.backend = "fire";
+  h.shard = "all";
+  h.grid_tasks = rows.size();
+  Workdir w;
+  bijam::write_sweep_file(w / "two.h5", h, rows);
+  std::string csv;
+  REQUIRE(run("table " + (w / "two.h5") + " --average --csv", &csv) == 0);
+  INFO(csv);
+  std::istringstream lines(csv);
+  std::string header, two_runs, one_run;
+  std::getline(lines, header);
+  std::getline(lines, two_runs);
+  std::getline(lines, one_run);
+  CHECK_THAT(header, Catch::StartsWith("backend,contact,N,delta,xs,fn,runs,failed,two,phi_J1,"
+                                       "phi_J1_std,"));
+  CHECK_THAT(two_runs, Catch::Contains(",2,0,0,0.852,0.00141"));
+  CHECK_THAT(one_run, Catch::Contains(",1,0,0,0.847,,"));
+  std::string json;
+  REQUIRE(run("table " + (w / "two.h5") + " --average --json", &json) == 0);
+  CHECK_THAT(json, Catch::Contains("\"std\":null"));
+}
