@@ -33,6 +33,15 @@ EquivalenceCommand::EquivalenceCommand(CLI::App& parent) {
       ->add_option("--sigmas", sigmas_,
                    "a difference within this many standard errors agrees too, in [0, 10]")
       ->capture_default_str();
+  command_->add_flag("--point-errors", point_errors_,
+                     "each point's standard error from its own seeds, not the scatter pooled "
+                     "over all points (with two seeds: one degree of freedom)");
+  command_->add_option("--add-fire", more_fire_,
+                       "another FIRE file with more seeds of the same points (repeatable)");
+  command_->add_option("--add-overdamped", more_overdamped_,
+                       "another overdamped DEM file with more seeds (repeatable)");
+  command_->add_option("--add-paper", more_paper_,
+                       "another paper-damped DEM file with more seeds (repeatable)");
   command_->footer("Exit status: 0 report written; 2 bad input, nothing written; 1 other "
                    "failure.");
 }
@@ -43,14 +52,23 @@ int EquivalenceCommand::execute() const {
   if (!(sigmas_ >= 0.0 && sigmas_ <= 10.0))
     throw InputError(fmt::format("--sigmas = {} must lie in [0, 10]", sigmas_));
   const auto folder = check_report_folder(output_, equivalence_report_marker);
-  const CrosscheckSide fire = read_side(fire_);
-  const CrosscheckSide overdamped = read_side(overdamped_);
+  if (paper_.empty() && !more_paper_.empty())
+    throw InputError("--add-paper needs the paper-damped DEM file as the third argument");
+  auto side = [](const std::string& first, const std::vector<std::string>& more) {
+    std::vector<CrosscheckSide> parts{read_side(first)};
+    for (const std::string& path : more)
+      parts.push_back(read_side(path));
+    return pooled_side(parts);
+  };
+  const CrosscheckSide fire = side(fire_, more_fire_);
+  const CrosscheckSide overdamped = side(overdamped_, more_overdamped_);
   std::optional<CrosscheckSide> paper;
   if (!paper_.empty())
-    paper = read_side(paper_);
+    paper = side(paper_, more_paper_);
   EquivalenceOptions options;
   options.phi_tolerance = tolerance_;
   options.sigmas = sigmas_;
+  options.pooled_errors = !point_errors_;
   const Equivalence e = equivalence(fire, overdamped, paper ? &*paper : nullptr, options);
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); the report's maps need it "

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace bijam::app {
 
@@ -17,7 +18,9 @@ public:
 private:
   CLI::App* command_;
   std::string fire_, overdamped_, paper_, output_;
+  std::vector<std::string> more_fire_, more_overdamped_, more_paper_;
   double tolerance_ = 0.002, sigmas_ = 2.0;
+  bool point_errors_ = false;
 };
 
 } // namespace bijam::app

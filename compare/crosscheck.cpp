@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
+#include <tuple>
 
 namespace bijam {
 
@@ -114,6 +115,32 @@ double magnitude(const Difference& d) {
 }
 
 } // namespace
+
+CrosscheckSide pooled_side(const std::vector<CrosscheckSide>& parts) {
+  if (parts.empty())
+    throw InputError("no result file given");
+  CrosscheckSide out = parts.front();
+  std::map<std::tuple<double, double, std::size_t, std::uint64_t>, std::string> seen;
+  for (const CrosscheckSide& part : parts) {
+    if (&part != &parts.front()) {
+      out.source += " + " + part.source;
+      out.runs.insert(out.runs.end(), part.runs.begin(), part.runs.end());
+      if (part.kind != out.kind)
+        out.kind = "sweep";
+    }
+    for (const CrosscheckRun& r : part.runs) {
+      const auto [it, fresh] =
+          seen.emplace(std::make_tuple(r.delta, r.xs_requested, r.n, r.seed), part.source);
+      if (!fresh)
+        throw InputError(fmt::format("'{}' and '{}' both hold delta = {:g}, X_S = {:g}, N = {}, "
+                                     "seed {}: files pooled into one side must hold different "
+                                     "seeds",
+                                     it->second, part.source, r.delta, r.xs_requested, r.n,
+                                     r.seed));
+    }
+  }
+  return out;
+}
 
 Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b) {
   const std::vector<Group> ga = points_of(a), gb = points_of(b);

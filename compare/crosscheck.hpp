@@ -73,6 +73,11 @@ struct Crosscheck {
   std::size_t mismatches = 0; // points with a count mismatch
 };
 
+// One side from several files of the same kind (more seeds of the same grid, run
+// later): their runs together, the sources joined with " + ". Throws InputError if
+// two files hold the same packing (grid point, N and seed).
+CrosscheckSide pooled_side(const std::vector<CrosscheckSide>& parts);
+
 // Matches the grid points (delta, X_S requested, N) of the two sides and compares them.
 // Throws InputError if they have no point in common.
 Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b);

@@ -13,8 +13,15 @@
 namespace bijam {
 
 struct EquivalenceOptions {
-  double phi_tolerance = 0.002;   // |DEM - FIRE| of phi_J1 at or below this agrees...
-  double sigmas = 2.0;            // ...and so does one within this many standard errors
+  double phi_tolerance = 0.002; // |DEM - FIRE| of phi_J1 at or below this agrees...
+  double sigmas = 2.0;          // ...and so does one within this many standard errors
+  // The standard error of a point's mean difference: from the scatter of the
+  // per-seed differences pooled over every point of the regime (true), or from
+  // the point's own seeds alone (false). With two seeds a point's own error has
+  // one degree of freedom: it is as likely to come out ten times too small as
+  // right, and "2 standard errors" then rejects by chance; the pooled one has a
+  // degree of freedom per point.
+  bool pooled_errors = true;
   double required_fraction = 0.9; // of the points, for the overall verdict
   // n_S* of the second-transition rule the files were analysed with: a count
   // mismatch where n_S1 lies within ns_margin of it is named borderline.
@@ -24,10 +31,12 @@ struct EquivalenceOptions {
 
 // One DEM regime against FIRE at one grid point.
 struct RegimeVerdict {
-  bool present = false;      // the point is in both files
-  bool counts_agree = false; // every paired seed finds the same number of transitions
-  bool j1_agree = false;     // phi_J1 within the tolerance or the sigmas
-  std::string verdict;       // "agree", or what differs and its likely cause
+  bool present = false;            // the point is in both files
+  bool counts_agree = false;       // every paired seed finds the same number of transitions
+  bool j1_agree = false;           // phi_J1 within the tolerance or the sigmas
+  bool j1_agree_own_error = false; // the same with the point's own standard error
+  double j1_error = 0.0;           // the standard error the verdict used
+  std::string verdict;             // "agree", or what differs and its likely cause
 };
 
 struct EquivalencePoint {
@@ -42,6 +51,11 @@ struct RegimeSummary {
   double mean_j1 = 0.0;           // mean of DEM - FIRE over the points with phi_J1 on both
   std::size_t significant_j1 = 0; // points where it exceeds the sigmas
   bool passes = false;            // both fractions reach required_fraction
+  // The pooled standard deviation of one seed's DEM - FIRE of phi_J1 about its
+  // point's mean, and its degrees of freedom (NaN, 0 without two paired seeds).
+  double pooled_sd = 0.0;
+  std::size_t pooled_dof = 0;
+  std::size_t j1_agree_own_error = 0; // points agreeing with their own errors instead
 };
 
 struct Equivalence {

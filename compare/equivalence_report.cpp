@@ -18,14 +18,17 @@ std::string dat(double x) {
   return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("NaN");
 }
 
-std::string diff_cell(const std::optional<CrosscheckPoint>& p, bool j2) {
+// phi_J1 with the standard error its verdict used; phi_J2 with the point's own.
+std::string diff_cell(const std::optional<CrosscheckPoint>& p, bool j2, const RegimeVerdict& v) {
   if (!p)
     return "–";
   const Difference& d = j2 ? p->j2 : p->j1;
   if (!d.present)
     return "–";
-  return std::isfinite(d.error) && d.pairs > 1 ? fmt::format("{:+.4f} ± {:.4f}", d.value, d.error)
-                                               : fmt::format("{:+.4f} (1 seed)", d.value);
+  const double error = j2 ? d.error : v.j1_error;
+  return std::isfinite(error) && error > 0.0 && d.pairs > 1
+             ? fmt::format("{:+.4f} ± {:.4f}", d.value, error)
+             : fmt::format("{:+.4f} (1 seed)", d.value);
 }
 
 std::string fire_cell(const EquivalencePoint& p) {
@@ -76,6 +79,11 @@ std::string regime_lines(const char* name, const RegimeSummary& s, const Equival
       name, percent(s.counts_agree, s.points), o.phi_tolerance, o.sigmas,
       percent(s.j1_agree, s.points), percent(s.both_agree, s.points), s.mean_j1, s.significant_j1,
       o.sigmas);
+  if (o.pooled_errors)
+    out += fmt::format(" Standard errors from the per-seed differences pooled over the points "
+                       "(one seed's scatter {:.4f}, {} degrees of freedom); with each point's "
+                       "own error instead, phi_J1 agrees at {}.",
+                       s.pooled_sd, s.pooled_dof, percent(s.j1_agree_own_error, s.points));
   if (bar)
     out +=
         fmt::format(" Verdict: **{}** (needs {:.0f} % on both).",
@@ -173,17 +181,20 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
     s += regime_lines("paper-damped DEM", e.paper, o, false);
   s += "\n![DEM - FIRE of phi_J1 over the grid](maps.png)\n\n";
   s += "## Every grid point\n\n";
-  s += "Counts: seeds with two transitions / finished seeds, for FIRE · overdamped DEM · "
-       "paper DEM.\n\n";
+  s += fmt::format("Counts: seeds with two transitions / finished seeds, for FIRE · overdamped "
+                   "DEM · paper DEM. Differences of phi_J1 ± the {} standard error the verdict "
+                   "used; of phi_J2 ± the point's own.\n\n",
+                   o.pooled_errors ? "pooled" : "point's own");
   s += "| delta | X_S | FIRE phi_J1 | overdamped - FIRE: J1 | J2 | paper - FIRE: J1 | J2 | "
        "counts | overdamped | paper |\n";
   s += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const EquivalencePoint& p : e.points)
-    s += fmt::format("| {:g} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.delta,
-                     p.xs_requested, fire_cell(p), diff_cell(p.overdamped, false),
-                     diff_cell(p.overdamped, true), diff_cell(p.paper, false),
-                     diff_cell(p.paper, true), counts_cell(p), short_verdict(p.overdamped_verdict),
-                     short_verdict(p.paper_verdict));
+    s += fmt::format(
+        "| {:g} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.delta, p.xs_requested,
+        fire_cell(p), diff_cell(p.overdamped, false, p.overdamped_verdict),
+        diff_cell(p.overdamped, true, p.overdamped_verdict),
+        diff_cell(p.paper, false, p.paper_verdict), diff_cell(p.paper, true, p.paper_verdict),
+        counts_cell(p), short_verdict(p.overdamped_verdict), short_verdict(p.paper_verdict));
   auto disagreements = [&](bool paper) {
     std::string out;
     for (const EquivalencePoint& p : e.points) {
@@ -206,8 +217,14 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
       "--j1-resolution by bisection; DEM resolves it to its sample spacing. A point's "
       "transition counts agree when every seed finds the same number of transitions in both "
       "files; phi_J1 agrees when |DEM - FIRE| <= {} or <= {} standard errors of the paired "
-      "difference.\n",
-      o.phi_tolerance, o.sigmas);
+      "difference{}.\n",
+      o.phi_tolerance, o.sigmas,
+      o.pooled_errors
+          ? ", the standard error of a point being s / sqrt(n): s the scatter of one seed's "
+            "difference about its point's mean, pooled over all points of the regime (a point's "
+            "own error from two seeds has one degree of freedom), n its paired seeds; "
+            "--point-errors uses each point's own"
+          : ", from the point's own seeds (--point-errors)");
   return s;
 }
 

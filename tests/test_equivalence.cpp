@@ -117,3 +117,50 @@ TEST_CASE("equivalence: a count mismatch with n_S1 near n_S* is named borderline
   CHECK_THAT(far.verdict, Catch::Contains("n_S1 DEM 0.20, FIRE 0.90"));
   CHECK_THAT(far.verdict, !Catch::Contains("borderline second transition"));
 }
+
+TEST_CASE("equivalence: standard errors pooled over the points, or each point's own",
+          "[equivalence]") {
+  // Nine points whose two seeds differ from FIRE by +d and -d (d = 0.003: a mean 0,
+  // one seed's scatter 0.003 sqrt(2)); a tenth whose seeds differ by 0.0025 and
+  // 0.0026: mean 0.00255 > 0.002, its own error 0.00005 (51 sigma), the pooled
+  // one about 0.003 (under 1 sigma).
+  std::vector<CrosscheckRun> fire, dem;
+  for (int k = 0; k < 10; ++k) {
+    const double delta = 0.1 * (k + 1);
+    for (std::uint64_t seed : {1, 2}) {
+      fire.push_back(run(delta, 0.2, seed, 1, 0.85));
+      const double d = k < 9 ? (seed == 1 ? 0.003 : -0.003) : (seed == 1 ? 0.0025 : 0.0026);
+      dem.push_back(run(delta, 0.2, seed, 1, 0.85 + d));
+    }
+  }
+  const CrosscheckSide f = side("fire", fire), d = side("dem", dem);
+  const Equivalence pooled = equivalence(f, d, nullptr);
+  const double s = std::sqrt((9 * 2 * 0.003 * 0.003 + 0.5 * 0.0001 * 0.0001) / 10.0);
+  CHECK(pooled.overdamped.pooled_dof == 10);
+  CHECK(pooled.overdamped.pooled_sd == Approx(s).epsilon(1e-9));
+  const RegimeVerdict& last = pooled.points.back().overdamped_verdict;
+  CHECK(last.j1_error == Approx(s / std::sqrt(2.0)).epsilon(1e-9));
+  CHECK(last.j1_agree);
+  CHECK_FALSE(last.j1_agree_own_error);
+  CHECK(pooled.overdamped.j1_agree == 10);
+  CHECK(pooled.overdamped.j1_agree_own_error == 9);
+  EquivalenceOptions own;
+  own.pooled_errors = false;
+  const Equivalence separate = equivalence(f, d, nullptr, own);
+  CHECK(separate.overdamped.j1_agree == 9);
+  CHECK_THAT(separate.points.back().overdamped_verdict.verdict,
+             Catch::Contains("DEM phi_J1 above") && Catch::Contains("(51.0 standard errors)"));
+}
+
+TEST_CASE("equivalence: files with more seeds pool into one side, the same packing twice is "
+          "refused",
+          "[equivalence]") {
+  const CrosscheckSide a = side("a.h5", {run(0.5, 0.3, 1, 1, 0.85), run(0.5, 0.3, 2, 1, 0.851)});
+  const CrosscheckSide b = side("b.h5", {run(0.5, 0.3, 3, 1, 0.852)});
+  const CrosscheckSide both = pooled_side({a, b});
+  CHECK(both.runs.size() == 3);
+  CHECK(both.source == "a.h5 + b.h5");
+  const CrosscheckSide again = side("c.h5", {run(0.5, 0.3, 2, 1, 0.851)});
+  CHECK_THROWS_WITH(pooled_side({a, again}),
+                    Catch::Contains("'a.h5' and 'c.h5' both hold") && Catch::Contains("seed 2"));
+}
