@@ -40,8 +40,9 @@ damping = "overdamped"
 
 // Rows of a sweep over deltas x {0.3, 0.5} x seeds 1-3, with phi_J1 = 0.84 + 0.001 seed +
 // 0.01 delta, plus `shift` at (0.8, 0.3), and two transitions at (0.5, 0.5) if `two`.
+// failed: every packing failed (no phi_J), as a sweep whose runs all crashed.
 void write_planted(const std::string& path, const std::vector<double>& deltas, double shift,
-                   bool two) {
+                   bool two, bool failed = false) {
   std::vector<bijam::TableRow> rows;
   std::size_t task = 0;
   for (double delta : deltas)
@@ -49,7 +50,8 @@ void write_planted(const std::string& path, const std::vector<double>& deltas, d
       for (int seed = 1; seed <= 3; ++seed) {
         bijam::TableRow r;
         r.task = task++;
-        r.status = "ok";
+        r.status = failed ? "failed" : "ok";
+        r.error = failed ? "planted failure" : "";
         const bool second = two && delta == 0.5 && xs == 0.5;
         const double phi =
             0.84 + 0.001 * seed + 0.01 * delta + (delta == 0.8 && xs == 0.3 ? shift : 0.0);
@@ -61,9 +63,10 @@ void write_planted(const std::string& path, const std::vector<double>& deltas, d
                     {"fn", xs / (xs + (1 - xs) * delta * delta)},
                     {"N", std::int64_t{64}},
                     {"seed", std::int64_t{seed}},
-                    {"transitions", std::int64_t{second ? 2 : 1}},
-                    {"phi_J1", phi}};
-        if (second)
+                    {"transitions", std::int64_t{failed ? 0 : (second ? 2 : 1)}}};
+        if (!failed)
+          r.values.emplace_back("phi_J1", phi);
+        if (second && !failed)
           r.values.emplace_back("phi_J2", phi + 0.03);
         rows.push_back(std::move(r));
       }
@@ -210,4 +213,17 @@ TEST_CASE("No common grid point, or not a bijam result: exit 2 and no folder", "
   }
   const Outcome far = run_bijam("compare a.h5 far.h5 -o cross", work.path, capture.path);
   CHECK_THAT(far.err, Catch::Contains("no grid point"));
+}
+
+TEST_CASE("Sweeps whose packings all failed: nothing to compare, exit 2, no folder",
+          "[compare][cli]") {
+  TempDir work("compare_failed"), capture("compare_failed_capture");
+  write_planted(work.file("a.h5"), {0.5, 0.8}, 0.0, false, true);
+  write_planted(work.file("b.h5"), {0.5, 0.8}, 0.0, false, true);
+  const Outcome o = run_bijam("compare a.h5 b.h5 -o cross", work.path, capture.path);
+  INFO(o.out << o.err);
+  CHECK(o.status == 2);
+  CHECK_THAT(o.err, Catch::Contains("nothing to compare"));
+  CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(work.path / "cross"));
 }
