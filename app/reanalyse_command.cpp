@@ -3,6 +3,8 @@
 #include "app/output_rule.hpp"
 #include "app/summary.hpp"
 #include "backbone/reanalysis.hpp"
+#include "compare/convergence.hpp"
+#include "compare/convergence_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
@@ -40,7 +42,10 @@ ReanalyseCommand::ReanalyseCommand(CLI::App& parent) {
       "Locate the transitions of a stored run or sweep again under other definitions "
       "(backbone rule, n_S normalisation, thresholds), on its stored trace states: nothing is "
       "simulated, so phi_J1 and phi_J2 have the resolution of the stored points.");
-  command_->add_option("input", input_, "a run file (bijam run -o) or a sweep file (bijam sweep)")
+  command_
+      ->add_option("input", input_,
+                   "a run file (bijam run -o), a sweep file (bijam sweep) or a convergence "
+                   "file (bijam converge -o; its rate fits and verdicts are made again)")
       ->required();
   command_->add_option("-o,--output", output_, "the re-analysed file to write (never the input)")
       ->required();
@@ -104,6 +109,10 @@ int ReanalyseCommand::execute() const {
   std::error_code ec;
   if (!std::filesystem::exists(input_, ec))
     throw InputError(fmt::format("input '{}' does not exist", input_));
+  if (is_convergence_file(input_)) {
+    check_output(output_, OutputKind::Convergence, {input_}, force_);
+    return reanalyse_convergence(choice);
+  }
   check_output(output_, is_sweep_file(input_) ? OutputKind::Sweep : OutputKind::Run, {input_},
                force_);
 
@@ -170,6 +179,45 @@ int ReanalyseCommand::execute() const {
                              runs.size(), rows.size(), input_, two,
                              missing ? fmt::format("; {} rows had no stored run", missing) : "",
                              output_, note);
+  }
+  return 0;
+}
+
+int ReanalyseCommand::reanalyse_convergence(const ReanalysisChoice& choice) const {
+  ConvergenceContents c = read_convergence_file(input_);
+  std::size_t done = 0;
+  std::string note;
+  for (ConvergenceRun& r : c.runs) {
+    if (!r.result)
+      continue;
+    r.result = reanalyse_run(*r.result, choice);
+    r.summary = run_summary(*r.result);
+    if (note.empty())
+      note = reanalysis_note(network_from_parameters(r.result->parameters).rule,
+                             locator_from_parameters(r.result->parameters));
+    ++done;
+  }
+  if (done == 0)
+    throw InputError(fmt::format("{} stores no runs to re-analyse", input_));
+  c.study.command += " # " + note;
+  // The rate fits and the DEM - FIRE verdicts are made again on the re-located runs.
+  const ConvergenceAnalysis analysis = analyse_convergence(c.study, c.runs, c.options);
+  write_convergence_file(output_, c.study, c.runs, analysis, c.options);
+  if (json_) {
+    nlohmann::ordered_json lines = nlohmann::ordered_json::array();
+    for (const ConvergenceLine& l : analysis.lines)
+      lines.push_back({{"regime", l.regime},
+                       {"transition", l.transition},
+                       {"agreement", agreement_name(l.agreement)},
+                       {"verdict", l.verdict}});
+    std::cout
+        << nlohmann::ordered_json{{"output", output_}, {"runs", done}, {"lines", lines}}.dump()
+        << std::endl;
+  } else {
+    std::cout << fmt::format("re-analysed {} of {} runs of {} -> {}\n{}\n", done, c.runs.size(),
+                             input_, output_, note);
+    for (const ConvergenceLine& l : analysis.lines)
+      std::cout << fmt::format("  {} J{}: {}\n", l.regime, l.transition, l.verdict);
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "backbone/reanalysis.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -17,6 +19,7 @@ public:
   int execute() const;
 
 private:
+  int reanalyse_convergence(const ReanalysisChoice& choice) const;
   CLI::App* command_;
   std::string input_, output_, backbone_, ns_fraction_;
   double ns_threshold_ = 0, min_gap_ = 0, min_rise_ = 0, ns1_window_ = 0, min_nl_ = 0;

@@ -258,6 +258,94 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
   });
 }
 
+namespace {
+
+std::vector<std::string> split_list(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : text) {
+    if (c == separator) {
+      if (!item.empty())
+        out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  if (!item.empty())
+    out.push_back(item);
+  return out;
+}
+
+} // namespace
+
+ConvergenceContents read_convergence_file(const std::string& path) {
+  if (!is_convergence_file(path))
+    throw InputError(fmt::format("'{}' is not a convergence file (bijam converge -o)", path));
+  ConvergenceContents out;
+  try {
+    const hdf5::File f = hdf5::File::open(path);
+    if (f.get_int64("schema") > convergence_schema)
+      throw InputError(fmt::format("'{}' is a convergence file of schema {}, newer than this "
+                                   "bijam reads ({})",
+                                   path, f.get_int64("schema"), convergence_schema));
+    ConvergenceStudy& s = out.study;
+    Composition& c = s.composition;
+    c.delta = f.get_double("delta");
+    c.xs_requested = f.get_double("xs_requested");
+    c.xs = f.get_double("xs");
+    c.fn = f.get_double("fn");
+    c.n_large = static_cast<std::size_t>(f.get_int64("N_L"));
+    c.n_small = static_cast<std::size_t>(f.get_int64("N_S"));
+    s.contact = f.get_string("contact");
+    s.seeds = f.read_uint64s("seeds");
+    s.rates = f.read_doubles("rates");
+    s.dampings = split_list(f.get_string("damping"), ',');
+    s.run_arguments = split_list(f.get_string("run_arguments"), ' ');
+    s.command = f.get_string("command");
+    s.dem_resolution = f.get_double("dem_resolution");
+    out.options.tolerance = f.get_double("tolerance");
+
+    const hdf5::Group t = f.open_group("table");
+    const std::vector<std::string> group = t.read_strings("group");
+    const std::vector<std::uint64_t> seed = t.read_uint64s("seed");
+    const std::vector<std::string> backend = t.read_strings("backend");
+    const std::vector<std::string> damping = t.read_strings("damping");
+    const std::vector<double> rate = t.read_doubles("rate");
+    const std::vector<std::string> status = t.read_strings("status");
+    const std::vector<std::string> error = t.read_strings("error");
+    const std::vector<std::string> part = t.read_strings("part");
+    const std::size_t n = group.size();
+    for (const std::size_t size : {seed.size(), backend.size(), damping.size(), rate.size(),
+                                   status.size(), error.size(), part.size()})
+      if (size != n)
+        throw InputError(fmt::format("'{}': the columns of /table differ in length", path));
+    const hdf5::Group runs = f.open_group("runs");
+    for (std::size_t k = 0; k < n; ++k) {
+      ConvergenceRun r;
+      r.seed = seed[k];
+      r.backend = backend[k];
+      r.damping = damping[k];
+      r.rate = rate[k];
+      r.status = status[k];
+      r.error = error[k];
+      r.part = part[k];
+      if (!group[k].empty()) {
+        r.result = read_run(runs.open_group(group[k]));
+        r.summary = run_summary(*r.result);
+        if (r.backend == "fire")
+          if (const auto* res = r.result->parameters.find("j1_resolution"))
+            if (const auto* v = std::get_if<double>(res))
+              s.fire_resolution = *v;
+      }
+      out.runs.push_back(std::move(r));
+    }
+  } catch (const hdf5::Error& e) {
+    throw InputError(fmt::format("cannot read convergence file '{}': {}", path, e.what()));
+  }
+  return out;
+}
+
 bool is_convergence_file(const std::string& path) {
   if (!hdf5::File::is_hdf5(path))
     return false;

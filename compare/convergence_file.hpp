@@ -34,6 +34,17 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
                             const std::vector<ConvergenceRun>& runs,
                             const ConvergenceAnalysis& analysis, const ConvergenceOptions& options);
 
+// What a convergence file holds, read back: the study, every run (in full where
+// it finished) and the options of the analysis, so that the analysis can be
+// made again, e.g. on runs re-analysed under other definitions.
+struct ConvergenceContents {
+  ConvergenceStudy study;
+  std::vector<ConvergenceRun> runs;
+  ConvergenceOptions options;
+};
+// Throws InputError for a file that is not a readable convergence file.
+ConvergenceContents read_convergence_file(const std::string& path);
+
 // Whether path is an HDF5 file written by this command (any schema).
 bool is_convergence_file(const std::string& path);
 

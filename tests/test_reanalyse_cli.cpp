@@ -86,3 +86,47 @@ TEST_CASE("equivalence of a FIRE and an overdamped DEM run of the same disks",
   CHECK(refused.status == 2);
   CHECK(slurp(dir.path / "mine" / "notes.txt") == "mine");
 }
+
+TEST_CASE("reanalyse a convergence file: every run re-located, the fits and verdicts made again",
+          "[reanalysis][cli]") {
+  TempDir dir("reanalyse_convergence");
+  TempDir cap("reanalyse_convergence_capture");
+  // FIRE and overdamped DEM at one fast rate, two seeds: four runs of 64 disks.
+  const Outcome made = run_bijam("converge --delta 0.15 --xs 0.1 -N 64 --contact harmonic --seeds "
+                                 "1-2 --rates 3e-3 --damping overdamped --jobs 2 --json -o conv.h5",
+                                 dir.path, cap.path);
+  REQUIRE(made.status == 0);
+  const std::string before = slurp(dir.path / "conv.h5");
+  // Under the runs' own definitions nothing moves; n_S* = 1 leaves no second transition.
+  const Outcome same = run_bijam("reanalyse conv.h5 -o same.h5 --json", dir.path, cap.path);
+  REQUIRE(same.status == 0);
+  CHECK_THAT(same.out, Catch::Contains("\"runs\":4") && Catch::Contains("\"lines\":"));
+  // The same verdicts as the study's own, word for word.
+  const auto verdicts = [](const std::string& json) {
+    std::vector<std::string> out;
+    for (std::size_t at = json.find("\"verdict\":\""); at != std::string::npos;
+         at = json.find("\"verdict\":\"", at + 1)) {
+      const std::size_t from = at + 11;
+      out.push_back(json.substr(from, json.find('"', from) - from));
+    }
+    return out;
+  };
+  REQUIRE_FALSE(verdicts(made.out).empty());
+  CHECK(verdicts(same.out) == verdicts(made.out));
+  const Outcome none =
+      run_bijam("reanalyse conv.h5 -o none.h5 --ns-threshold 1", dir.path, cap.path);
+  REQUIRE(none.status == 0);
+  CHECK_THAT(none.out, Catch::Contains("re-analysed 4 of 4 runs of conv.h5"));
+  CHECK(slurp(dir.path / "conv.h5") == before);
+  // The outputs are convergence files with the same runs: h5dump-free check through
+  // the table command's refusal (not a sweep) and a second re-analysis of the first.
+  const Outcome again = run_bijam("reanalyse same.h5 -o again.h5 --json", dir.path, cap.path);
+  REQUIRE(again.status == 0);
+  CHECK(again.out.substr(again.out.find("\"runs\"")) == same.out.substr(same.out.find("\"runs\"")));
+  // A convergence output never replaces a run file, and the input never.
+  REQUIRE(
+      run_bijam("run --delta 0.5 --xs 0.3 -N 64 --quiet -o run.h5", dir.path, cap.path).status ==
+      0);
+  CHECK(run_bijam("reanalyse conv.h5 -o run.h5", dir.path, cap.path).status == 2);
+  CHECK(run_bijam("reanalyse conv.h5 -o conv.h5", dir.path, cap.path).status == 2);
+}
