@@ -70,35 +70,40 @@ void write_table(hdf5::Group& g, const std::vector<ConvergenceRun>& runs) {
     error.push_back(r.error);
     part.push_back(std::filesystem::path(r.part).filename().string());
   }
-  g.write_int64s("run", index);
-  g.write_strings("group", group);
-  g.write_uint64s("seed", seed);
-  g.write_strings("backend", backend);
-  g.write_strings("damping", damping);
-  g.write_doubles("rate", rate);
-  g.write_strings("status", status);
-  g.write_strings("error", error);
-  g.write_strings("part", part);
+  g.write_int64s("run", index, {"index", "run number, the order of the study"});
+  g.write_strings(
+      "group", group,
+      {"text", "the group under /runs that holds the run in full (empty if it failed)"});
+  g.write_uint64s("seed", seed, {"index", "seed of the initial configuration (unsigned 64-bit)"});
+  g.write_strings("backend", backend, {"text", "fire or dem"});
+  g.write_strings("damping", damping,
+                  {"text", "DEM damping regime: paper or overdamped (empty for fire)"});
+  g.write_doubles("rate", rate,
+                  {"1", "peak strain rate eps_dot t_c of the DEM run (NaN for fire)"});
+  g.write_strings("status", status, {"text", "ok, unconverged or failed"});
+  g.write_strings("error", error, {"text", "why a failed run failed (empty otherwise)"});
+  g.write_strings("part", part, {"text", "the part file the run was read from"});
   std::string order = "run,group,seed,backend,damping,rate,status,error,part";
   for (const SummaryColumn& c : summary_columns) {
     order += std::string(",") + c.name;
+    const SummaryKeyDoc described = summary_key_doc(c.name);
     if (c.kind == Kind::Text) {
       std::vector<std::string> v;
       for (const auto& r : runs)
         v.push_back(summary_text(r, c.name));
-      g.write_strings(c.name, v);
+      g.write_strings(c.name, v, described.doc());
     } else if (c.kind == Kind::Int) {
       std::vector<std::int64_t> v;
       for (const auto& r : runs) {
         const double x = r.number(c.name);
         v.push_back(std::isfinite(x) ? std::llround(x) : -1);
       }
-      g.write_int64s(c.name, v);
+      g.write_int64s(c.name, v, described.doc());
     } else {
       std::vector<double> v;
       for (const auto& r : runs)
         v.push_back(r.number(c.name));
-      g.write_doubles(c.name, v);
+      g.write_doubles(c.name, v, described.doc());
     }
   }
   g.set_string("columns", order);
@@ -149,13 +154,13 @@ void write_fit(hdf5::Group& g, const ConvergenceLine& l) {
     found.push_back(static_cast<std::int64_t>(r.found));
     runs.push_back(static_cast<std::int64_t>(r.runs));
   }
-  g.write_doubles("rate", rate);
-  g.write_doubles("mean", mean);
-  g.write_doubles("std", std);
-  g.write_doubles("sem", sem);
-  g.write_doubles("fit_error", err);
-  g.write_int64s("found", found);
-  g.write_int64s("runs", runs);
+  g.write_doubles("rate", rate, {"1", "peak strain rate eps_dot t_c"});
+  g.write_doubles("mean", mean, {"1", "mean phi_J over the seeds at this rate"});
+  g.write_doubles("std", std, {"1", "sample standard deviation of phi_J over the seeds"});
+  g.write_doubles("sem", sem, {"1", "standard error of the mean phi_J"});
+  g.write_doubles("fit_error", err, {"1", "the error the rate fit gave this point"});
+  g.write_int64s("found", found, {"count", "runs at this rate that found this transition"});
+  g.write_int64s("runs", runs, {"count", "finished runs at this rate"});
 }
 
 void write_verdict(hdf5::Group& g, const ConvergenceLine& l) {
@@ -184,8 +189,8 @@ void write_verdict(hdf5::Group& g, const ConvergenceLine& l) {
     seeds.push_back(seed);
     d.push_back(x);
   }
-  g.write_uint64s("seeds", seeds);
-  g.write_doubles("differences", d);
+  g.write_uint64s("seeds", seeds, {"index", "seeds with both a DEM and a FIRE value"});
+  g.write_doubles("differences", d, {"1", "DEM (slowest rate) - FIRE phi_J, per seed"});
 }
 
 } // namespace
@@ -231,8 +236,8 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
     f.set_int64("runs", static_cast<std::int64_t>(analysis.runs));
     f.set_int64("failed", static_cast<std::int64_t>(analysis.failed));
     f.set_int64("unconverged", static_cast<std::int64_t>(analysis.unconverged));
-    f.write_uint64s("seeds", seed_values);
-    f.write_doubles("rates", study.rates);
+    f.write_uint64s("seeds", seed_values, {"index", "the study's seeds"});
+    f.write_doubles("rates", study.rates, {"1", "the study's DEM peak strain rates eps_dot t_c"});
     {
       hdf5::Group t = f.create_group("table");
       write_table(t, runs);

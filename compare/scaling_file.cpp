@@ -46,18 +46,20 @@ void write_table(hdf5::Group& g, const std::vector<ScalingRun>& runs) {
     j2.push_back(has ? r.result->transitions.phi_j2.value_or(std::nan("")) : std::nan(""));
     wall.push_back(has ? r.result->wall_seconds : std::nan(""));
   }
-  g.write_int64s("run", index);
-  g.write_strings("group", group);
-  g.write_int64s("N", n);
-  g.write_int64s("seed", seed);
-  g.write_strings("protocol", protocol);
-  g.write_strings("status", status);
-  g.write_strings("error", error);
-  g.write_strings("part", part);
-  g.write_int64s("transitions", count);
-  g.write_doubles("phi_J1", j1);
-  g.write_doubles("phi_J2", j2);
-  g.write_doubles("wall_s", wall);
+  g.write_int64s("run", index, {"index", "run number, the order of the study"});
+  g.write_strings(
+      "group", group,
+      {"text", "the group under /runs that holds the run in full (empty if it failed)"});
+  g.write_int64s("N", n, {"count", "number of disks"});
+  g.write_int64s("seed", seed, {"index", "seed of the initial configuration"});
+  g.write_strings("protocol", protocol, {"text", "fire protocol: quench or decompress"});
+  g.write_strings("status", status, {"text", "ok, unconverged or failed"});
+  g.write_strings("error", error, {"text", "why a failed run failed (empty otherwise)"});
+  g.write_strings("part", part, {"text", "the part file the run was read from"});
+  g.write_int64s("transitions", count, summary_key_doc("transitions").doc());
+  g.write_doubles("phi_J1", j1, summary_key_doc("phi_J1").doc());
+  g.write_doubles("phi_J2", j2, summary_key_doc("phi_J2").doc());
+  g.write_doubles("wall_s", wall, summary_key_doc("wall_s").doc());
 }
 
 void write_size_fit(hdf5::Group g, const FiniteSizeFit& f) {
@@ -86,12 +88,12 @@ void write_sizes(hdf5::Group& g, const TransitionScaling& l) {
     sd.push_back(r.found ? r.stat.std : std::nan(""));
     sem.push_back(r.found ? r.stat.sem : std::nan(""));
   }
-  g.write_int64s("N", n);
-  g.write_int64s("runs", runs);
-  g.write_int64s("found", found);
-  g.write_doubles("mean", mean);
-  g.write_doubles("std", sd);
-  g.write_doubles("sem", sem);
+  g.write_int64s("N", n, {"count", "number of disks"});
+  g.write_int64s("runs", runs, {"count", "finished runs at this N"});
+  g.write_int64s("found", found, {"count", "of them, runs that found this transition"});
+  g.write_doubles("mean", mean, {"1", "mean phi_J over the seeds at this N"});
+  g.write_doubles("std", sd, {"1", "sample standard deviation of phi_J over the seeds"});
+  g.write_doubles("sem", sem, {"1", "standard error of the mean phi_J"});
   write_size_fit(g.create_group("free_nu"), l.free_nu);
   write_size_fit(g.create_group("fixed_nu"), l.fixed_nu);
 }
@@ -117,14 +119,15 @@ void write_exponent(hdf5::Group g, const ExponentLine& e) {
     u.push_back(r.fit.offset);
     points.push_back(static_cast<std::int64_t>(r.fit.points));
   }
-  g.write_int64s("N", n);
-  g.write_int64s("seed", seed);
-  g.write_uint8s("ok", ok);
-  g.write_doubles("exponent", a);
-  g.write_doubles("exponent_error", ae);
-  g.write_doubles("amplitude", b);
-  g.write_doubles("offset", u);
-  g.write_int64s("points", points);
+  g.write_int64s("N", n, {"count", "number of disks of the run"});
+  g.write_int64s("seed", seed, {"index", "seed of the run"});
+  g.write_uint8s("ok", ok, {"flag", "1: the power-law fit of this run succeeded"});
+  g.write_doubles("exponent", a, {"1", "fitted exponent a of the response ~ (dphi + u)^a"});
+  g.write_doubles("exponent_error", ae, {"1", "standard error of the exponent"});
+  g.write_doubles("amplitude", b, {"same as the fitted quantity", "fitted amplitude B"});
+  g.write_doubles("offset", u,
+                  {"1", "fitted distance u of the stored state above its own jamming point"});
+  g.write_int64s("points", points, {"count", "points of the response curve in the fit"});
 }
 
 } // namespace

@@ -567,4 +567,64 @@ Summary run_summary(const RunResult& r) {
   return s;
 }
 
+// ---- what the summary's keys mean ----------------------------------------------
+
+SummaryKeyDoc summary_key_doc(const std::string& key) {
+  struct Fixed {
+    const char *key, *units, *description;
+  };
+  static constexpr Fixed fixed[] = {
+      {"backend", "text", "fire or dem"},
+      {"contact", "text", "contact law (hertz or harmonic)"},
+      {"minimiser", "text", "energy minimiser of the fire backend (empty for dem)"},
+      {"seed", "index", "seed of the initial configuration (unsigned 64-bit)"},
+      {"delta", "1", "size ratio r_S / r_L"},
+      {"xs", "1", "realised X_S = N_S delta^2 / (N_L + N_S delta^2)"},
+      {"xs_requested", "1", "requested area fraction of the small disks X_S"},
+      {"fn", "1", "realised number fraction of the small disks N_S / N"},
+      {"N", "count", "number of disks"},
+      {"N_L", "count", "number of large disks"},
+      {"N_S", "count", "number of small disks"},
+      {"converged", "flag", "1: every minimisation or stage reached its criterion"},
+      {"transitions", "count", "jamming transitions found (0 never jammed, 1 or 2)"},
+      {"phi_J1", "1", "packing fraction of the first jamming transition"},
+      {"phi_J2", "1", "packing fraction of the second jamming transition (NaN: one)"},
+      {"n_S1_window", "1",
+       "n_S at phi_J1 as the second-transition rule read it (median over a window of states)"},
+      {"wall_s", "s", "wall-clock time of the run"},
+      {"force_evaluations", "count", "force evaluations of the run"},
+      {"minimisations", "count", "energy minimisations (fire)"},
+      {"steps", "count", "integration steps (dem)"},
+      {"warnings", "text", "the run's warnings, joined by \"; \""},
+  };
+  for (const Fixed& f : fixed)
+    if (key == f.key)
+      return {f.units, f.description};
+  // Per transition k: the stem, k, then the qualifier (n_L1, n_L1_of_all, Z1_backbone).
+  struct PerTransition {
+    const char *stem, *qualifier, *units, *description;
+  };
+  static constexpr PerTransition per[] = {
+      {"n_L", "", "1", "large disks' backbone fraction N_L^c / N_L"},
+      {"n_S", "", "1", "small disks' backbone fraction N_S^c / N_S"},
+      {"n_L", "_of_all", "1", "large backbone disks over all disks N_L^c / N"},
+      {"n_S", "_of_all", "1", "small backbone disks over all disks N_S^c / N"},
+      {"alpha", "", "d_L", "mean overlap sum alpha / (d_L N_c)"},
+      {"Z", "", "1", "mean contact number over all disks"},
+      {"Z", "_backbone", "1", "mean contact number of the backbone disks among themselves"},
+      {"P", "", "F_0/d_L", "virial pressure"},
+      {"E", "", "F_0 d_L", "elastic energy per disk"},
+      {"rattlers", "", "1", "fraction of the disks that are rattlers"},
+      {"backbone_disks", "", "count", "backbone disks N'"},
+      {"backbone_contacts", "", "count", "contacts among the backbone disks"},
+      {"isostatic_contacts", "", "count",
+       "2 N' - 1, the contacts of an isostatic periodic packing"},
+  };
+  for (int k = 1; k <= 2; ++k)
+    for (const PerTransition& q : per)
+      if (key == fmt::format("{}{}{}", q.stem, k, q.qualifier))
+        return {q.units, fmt::format("{} at phi_J{}", q.description, k)};
+  return {};
+}
+
 } // namespace bijam

@@ -76,4 +76,12 @@ using Summary = std::vector<std::pair<std::string, SummaryValue>>;
 //   force_evaluations, minimisations, steps, warnings (joined by "; ").
 Summary run_summary(const RunResult& result);
 
+// The units and description of a summary key (and of the table column of that name in
+// sweep, convergence and scaling files); empty strings for a key run_summary lacks.
+struct SummaryKeyDoc {
+  std::string units, description;
+  hdf5::Doc doc() const { return {units, description}; }
+};
+SummaryKeyDoc summary_key_doc(const std::string& key);
+
 } // namespace bijam

@@ -10,58 +10,53 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Units as in the run file's traces (io/run_record.cpp): lengths in d_L, forces in
-// F_0 (k d_L harmonic, E* d_L^2 Hertz), pressures in F_0 / d_L; "1" dimensionless.
+// Units as in the run file's traces (io/run_record.cpp); the summary's keys take
+// theirs from summary_key_doc, the others are described here.
 std::vector<Column> make_columns() {
   using K = ColumnKind;
-  return {
-      {"task", K::Int, "index", "task number (delta-major, then composition, then seed)"},
-      {"status", K::Text, "text",
-       "ok, unconverged (a minimisation or stage did not converge) "
-       "or failed"},
-      {"error", K::Text, "text", "why a failed task failed (empty otherwise)"},
-      {"backend", K::Text, "text", "fire or dem"},
-      {"contact", K::Text, "text", "contact law (hertz or harmonic)"},
-      {"minimiser", K::Text, "text", "energy minimiser of the fire backend (empty for dem)"},
-      {"delta", K::Double, "1", "size ratio r_S / r_L"},
-      {"xs_requested", K::Double, "1", "requested area fraction of the small disks X_S"},
-      {"xs", K::Double, "1", "realised X_S = N_S delta^2 / (N_L + N_S delta^2)"},
-      {"fn", K::Double, "1", "realised number fraction of the small disks N_S / N"},
-      {"N", K::Int, "count", "number of disks"},
-      {"N_L", K::Int, "count", "number of large disks"},
-      {"N_S", K::Int, "count", "number of small disks"},
-      {"NS_over_NL", K::Double, "1", "N_S / N_L"},
-      {"seed", K::UInt, "index", "seed of the initial configuration (unsigned 64-bit)"},
-      {"converged", K::Int, "flag", "1: every minimisation or stage reached its criterion"},
-      {"transitions", K::Int, "count", "jamming transitions found (0 never jammed, 1 or 2)"},
-      {"phi_J1", K::Double, "1", "packing fraction of the first jamming transition"},
-      {"phi_J2", K::Double, "1", "packing fraction of the second jamming transition (NaN: one)"},
-      {"n_L1", K::Double, "1", "large disks' backbone fraction N_L^c / N_L at phi_J1"},
-      {"n_S1", K::Double, "1", "small disks' backbone fraction N_S^c / N_S at phi_J1"},
-      {"n_L2", K::Double, "1", "N_L^c / N_L at phi_J2"},
-      {"n_S2", K::Double, "1", "N_S^c / N_S at phi_J2"},
-      {"dn_S", K::Double, "1", "n_S2 - n_S1, the small disks' jump at the second transition"},
-      {"n_S1_of_all", K::Double, "1", "N_S^c / N at phi_J1 (the paper's normalisation)"},
-      {"n_S2_of_all", K::Double, "1", "N_S^c / N at phi_J2 (the paper's normalisation)"},
-      {"n_S1_window", K::Double, "1",
-       "n_S at phi_J1 as the second-transition rule read it "
-       "(median over a window of states)"},
-      {"alpha1", K::Double, "d_L", "mean overlap sum alpha / (d_L N_c) at phi_J1"},
-      {"alpha2", K::Double, "d_L", "mean overlap at phi_J2"},
-      {"Z1", K::Double, "1", "mean contact number over all disks at phi_J1"},
-      {"P1", K::Double, "F_0/d_L", "virial pressure at phi_J1"},
-      {"backbone_disks1", K::Int, "count", "backbone disks N' at phi_J1"},
-      {"backbone_contacts1", K::Int, "count", "contacts among the backbone disks at phi_J1"},
-      {"isostatic_contacts1", K::Int, "count",
-       "2 N' - 1, the contacts of an isostatic periodic "
-       "packing of the backbone"},
-      {"Z2", K::Double, "1", "mean contact number over all disks at phi_J2"},
-      {"P2", K::Double, "F_0/d_L", "virial pressure at phi_J2"},
-      {"wall_s", K::Double, "s", "wall-clock time of the run"},
-      {"force_evaluations", K::Int, "count", "force evaluations of the run"},
-      {"minimisations", K::Int, "count", "energy minimisations (fire)"},
-      {"steps", K::Int, "count", "integration steps (dem)"},
-      {"warnings", K::Text, "text", "the run's warnings, joined by \"; \""}};
+  return {{"task", K::Int, "index", "task number (delta-major, then composition, then seed)"},
+          {"status", K::Text, "text",
+           "ok, unconverged (a minimisation or stage did not converge) "
+           "or failed"},
+          {"error", K::Text, "text", "why a failed task failed (empty otherwise)"},
+          {"backend", K::Text},
+          {"contact", K::Text},
+          {"minimiser", K::Text},
+          {"delta", K::Double},
+          {"xs_requested", K::Double},
+          {"xs", K::Double},
+          {"fn", K::Double},
+          {"N", K::Int},
+          {"N_L", K::Int},
+          {"N_S", K::Int},
+          {"NS_over_NL", K::Double, "1", "N_S / N_L"},
+          {"seed", K::UInt},
+          {"converged", K::Int},
+          {"transitions", K::Int},
+          {"phi_J1", K::Double},
+          {"phi_J2", K::Double},
+          {"n_L1", K::Double},
+          {"n_S1", K::Double},
+          {"n_L2", K::Double},
+          {"n_S2", K::Double},
+          {"dn_S", K::Double, "1", "n_S2 - n_S1, the small disks' jump at the second transition"},
+          {"n_S1_of_all", K::Double},
+          {"n_S2_of_all", K::Double},
+          {"n_S1_window", K::Double},
+          {"alpha1", K::Double},
+          {"alpha2", K::Double},
+          {"Z1", K::Double},
+          {"P1", K::Double},
+          {"backbone_disks1", K::Int},
+          {"backbone_contacts1", K::Int},
+          {"isostatic_contacts1", K::Int},
+          {"Z2", K::Double},
+          {"P2", K::Double},
+          {"wall_s", K::Double},
+          {"force_evaluations", K::Int},
+          {"minimisations", K::Int},
+          {"steps", K::Int},
+          {"warnings", K::Text}};
 }
 
 double to_number(const ParameterValue& v) {
@@ -161,7 +156,9 @@ void write_table(hdf5::Group& group, const std::vector<TableRow>& rows) {
   std::string order;
   for (const Column& col : table_columns()) {
     const std::string name = col.name;
-    const hdf5::Doc doc{col.units, col.description};
+    const SummaryKeyDoc described =
+        col.units ? SummaryKeyDoc{col.units, col.description} : summary_key_doc(name);
+    const hdf5::Doc doc = described.doc();
     order += (order.empty() ? "" : ",") + name;
     if (name == "task") {
       std::vector<std::int64_t> v;

@@ -34,8 +34,10 @@ enum class ColumnKind { Int, UInt, Double, Text }; // UInt: seeds, all 64 bits
 struct Column {
   const char* name;
   ColumnKind kind;
-  const char* units;       // the dataset's `units` attribute
-  const char* description; // and its `description`
+  // The dataset's `units` and `description`; null for a summary key, which takes
+  // summary_key_doc's.
+  const char* units = nullptr;
+  const char* description = nullptr;
 };
 const std::vector<Column>& table_columns();
 

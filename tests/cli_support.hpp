@@ -39,6 +39,42 @@ inline std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// What h5dump -A says of an HDF5 file: its datasets, and how many carry each of
+// the `units` and `description` attributes (those of groups, e.g. a run parameter
+// named units, not counted): the three agree when every dataset describes itself.
+struct DescribedDatasets {
+  std::size_t datasets = 0, units = 0, descriptions = 0;
+};
+inline DescribedDatasets described_datasets(const std::string& h5) {
+  const std::string listing =
+      fs::temp_directory_path() / ("bijam_h5dump_" + std::to_string(::getpid()));
+  DescribedDatasets d;
+  if (std::system(("h5dump -A '" + h5 + "' > '" + listing + "'").c_str()) != 0)
+    return d;
+  std::ifstream in(listing);
+  std::string open; // the kind of each open block: D dataset, G group, A attribute, o other
+  for (std::string line; std::getline(in, line);) {
+    const bool in_dataset = !open.empty() && open.back() == 'D';
+    if (line.find("DATASET \"") != std::string::npos)
+      ++d.datasets;
+    if (in_dataset && line.find("ATTRIBUTE \"units\"") != std::string::npos)
+      ++d.units;
+    if (in_dataset && line.find("ATTRIBUTE \"description\"") != std::string::npos)
+      ++d.descriptions;
+    const auto last = line.find_last_not_of(' ');
+    if (last != std::string::npos && line[last] == '{')
+      open += line.find("DATASET \"") != std::string::npos     ? 'D'
+              : line.find("GROUP \"") != std::string::npos     ? 'G'
+              : line.find("ATTRIBUTE \"") != std::string::npos ? 'A'
+                                                               : 'o';
+    else if (line.find_first_not_of(' ') != std::string::npos &&
+             line[line.find_first_not_of(' ')] == '}' && !open.empty())
+      open.pop_back();
+  }
+  fs::remove(listing);
+  return d;
+}
+
 struct Outcome {
   int status = -1;
   std::string out, err;

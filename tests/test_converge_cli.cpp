@@ -44,6 +44,12 @@ TEST_CASE("A tiny strain-rate study: record, report, verdicts, and a resume that
   // The record: every run with its result, the fits and the verdicts.
   REQUIRE(fs::exists(work.path / "conv.h5"));
   {
+    const DescribedDatasets d = described_datasets(work.file("conv.h5"));
+    CHECK(d.datasets > 100);
+    CHECK(d.units == d.datasets);
+    CHECK(d.descriptions == d.datasets);
+  }
+  {
     const bijam::hdf5::File f = bijam::hdf5::File::open(work.file("conv.h5"));
     CHECK(f.get_string("program") == "bijam");
     CHECK(f.get_string("kind") == "convergence");

@@ -25,6 +25,10 @@ TEST_CASE("scaling: phi_J against N for both protocols, exponents above J1, repo
   INFO(o.err);
   REQUIRE(o.status == 0);
   const auto j = nlohmann::json::parse(o.out);
+  const DescribedDatasets d = described_datasets(dir.file("s.h5"));
+  CHECK(d.datasets > 100);
+  CHECK(d.units == d.datasets);
+  CHECK(d.descriptions == d.datasets);
   CHECK(j["runs"] == 12);
   CHECK(j["ran"] == 12);
   REQUIRE(j["lines"].size() == 2); // J1 of each protocol; no second transition at 50:50
