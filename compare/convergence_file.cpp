@@ -1,5 +1,6 @@
 #include "compare/convergence_file.hpp"
 
+#include "compare/study_table_docs.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/version.hpp"
@@ -70,19 +71,17 @@ void write_table(hdf5::Group& g, const std::vector<ConvergenceRun>& runs) {
     error.push_back(r.error);
     part.push_back(std::filesystem::path(r.part).filename().string());
   }
-  g.write_int64s("run", index, {"index", "run number, the order of the study"});
-  g.write_strings(
-      "group", group,
-      {"text", "the group under /runs that holds the run in full (empty if it failed)"});
+  g.write_int64s("run", index, study_table::run);
+  g.write_strings("group", group, study_table::group);
   g.write_uint64s("seed", seed, {"index", "seed of the initial configuration (unsigned 64-bit)"});
   g.write_strings("backend", backend, {"text", "fire or dem"});
   g.write_strings("damping", damping,
                   {"text", "DEM damping regime: paper or overdamped (empty for fire)"});
   g.write_doubles("rate", rate,
                   {"1", "peak strain rate eps_dot t_c of the DEM run (NaN for fire)"});
-  g.write_strings("status", status, {"text", "ok, unconverged or failed"});
-  g.write_strings("error", error, {"text", "why a failed run failed (empty otherwise)"});
-  g.write_strings("part", part, {"text", "the part file the run was read from"});
+  g.write_strings("status", status, study_table::status);
+  g.write_strings("error", error, study_table::error);
+  g.write_strings("part", part, study_table::part);
   std::string order = "run,group,seed,backend,damping,rate,status,error,part";
   for (const SummaryColumn& c : summary_columns) {
     order += std::string(",") + c.name;

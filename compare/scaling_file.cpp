@@ -1,5 +1,6 @@
 #include "compare/scaling_file.hpp"
 
+#include "compare/study_table_docs.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/version.hpp"
@@ -46,16 +47,14 @@ void write_table(hdf5::Group& g, const std::vector<ScalingRun>& runs) {
     j2.push_back(has ? r.result->transitions.phi_j2.value_or(std::nan("")) : std::nan(""));
     wall.push_back(has ? r.result->wall_seconds : std::nan(""));
   }
-  g.write_int64s("run", index, {"index", "run number, the order of the study"});
-  g.write_strings(
-      "group", group,
-      {"text", "the group under /runs that holds the run in full (empty if it failed)"});
+  g.write_int64s("run", index, study_table::run);
+  g.write_strings("group", group, study_table::group);
   g.write_int64s("N", n, {"count", "number of disks"});
   g.write_int64s("seed", seed, {"index", "seed of the initial configuration"});
   g.write_strings("protocol", protocol, {"text", "fire protocol: quench or decompress"});
-  g.write_strings("status", status, {"text", "ok, unconverged or failed"});
-  g.write_strings("error", error, {"text", "why a failed run failed (empty otherwise)"});
-  g.write_strings("part", part, {"text", "the part file the run was read from"});
+  g.write_strings("status", status, study_table::status);
+  g.write_strings("error", error, study_table::error);
+  g.write_strings("part", part, study_table::part);
   g.write_int64s("transitions", count, summary_key_doc("transitions").doc());
   g.write_doubles("phi_J1", j1, summary_key_doc("phi_J1").doc());
   g.write_doubles("phi_J2", j2, summary_key_doc("phi_J2").doc());
