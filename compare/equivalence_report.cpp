@@ -26,9 +26,12 @@ std::string diff_cell(const std::optional<CrosscheckPoint>& p, bool j2, const Re
   if (!d.present)
     return "–";
   const double error = j2 ? d.error : v.j1_error;
-  return std::isfinite(error) && error > 0.0 && d.pairs > 1
-             ? fmt::format("{:+.4f} ± {:.4f}", d.value, error)
-             : fmt::format("{:+.4f} (1 seed)", d.value);
+  if (!(std::isfinite(error) && error > 0.0))
+    return fmt::format("{:+.4f} (1 seed)", d.value);
+  // Sides with different seeds: the difference of the means, its error from the
+  // seed-to-seed spreads.
+  return d.pairs == 0 ? fmt::format("{:+.4f} ± {:.4f} (unpaired)", d.value, error)
+                      : fmt::format("{:+.4f} ± {:.4f}", d.value, error);
 }
 
 std::string fire_cell(const EquivalencePoint& p) {
