@@ -60,8 +60,12 @@ int DiagramCommand::execute() const {
       for (const TableRow& row : c.rows)
         if (row.status != "failed")
           runs.push_back(read_sweep_run(input_, row.task));
-    } catch (const InputError&) {
-      runs.clear(); // a sweep written with --no-traces keeps only its table
+    } catch (const InputError& e) {
+      // A sweep written with --no-traces keeps only its table; say so, and say it
+      // for any other reason the runs cannot be read, rather than drop the table.
+      runs.clear();
+      std::cerr << "diagram: no definition-sensitivity table: the sweep's runs cannot be read ("
+                << e.what() << ")\n";
     }
     if (!runs.empty())
       in.sensitivity = definition_sensitivity(runs, in.axis);

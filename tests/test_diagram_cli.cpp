@@ -166,6 +166,9 @@ TEST_CASE("every figure of the diagram from a small stored sweep", "[diagram][cl
   INFO(out << err);
   REQUIRE(status == 0);
   CHECK_THAT(out, Catch::Contains("emerging point"));
+  // Its runs are stored, so the definition-sensitivity table is there.
+  CHECK_THAT(err, !Catch::Contains("no definition-sensitivity table"));
+  CHECK_THAT(read(w / "report/report.md"), Catch::Contains("| backbone | n_S |"));
   for (const char* f : figures) {
     INFO(f);
     const fs::path png = w.path / "report" / (std::string(f) + ".png");
@@ -206,6 +209,9 @@ TEST_CASE("the diagram of a planted sweep finds the planted emerging point", "[d
   REQUIRE(status == 0);
   CHECK_THAT(out, Catch::Contains("bicubic"));
   CHECK_THAT(out, Catch::Contains("X_S* = 0.2000 +- 0.0250, delta* = 0.2500 +- 0.0250"));
+  // A table without stored runs: the sensitivity table is left out, and it says why.
+  CHECK_THAT(err, Catch::Contains("no definition-sensitivity table: the sweep's runs cannot be "
+                                  "read"));
   const std::string report = read(w / "r/report.md");
   CHECK_THAT(report, Catch::Contains("(X_S*, delta*) = (0.2000 ± 0.0250, 0.2500 ± 0.0250)"));
   CHECK_THAT(report, Catch::Contains("(16 point(s))"));
