@@ -323,32 +323,19 @@ int ConvergeCommand::execute() const {
   write_convergence_file(output_, study, runs, analysis, options);
   write_convergence_report(folder, output_, study, analysis, options);
 
+  nlohmann::json lines = nlohmann::json::array();
+  std::vector<std::string> table;
   if (json_) {
-    nlohmann::json lines = nlohmann::json::array();
     for (const ConvergenceLine& l : analysis.lines)
       lines.push_back(line_json(l));
-    std::cout << nlohmann::json{{"output", output_},
-                                {"report", folder.string()},
-                                {"runs", analysis.runs},
-                                {"already_done", outcome.already_done},
-                                {"ran", outcome.ran},
-                                {"failed", analysis.failed},
-                                {"unconverged", analysis.unconverged},
-                                {"notes", analysis.notes},
-                                {"lines", lines}}
-                     .dump()
-              << '\n';
   } else {
-    std::cout << fmt::format("{}: {} runs ({} already done, {} run now, {} failed, {} not "
-                             "converged) in {}; report in {}\n",
-                             output_, analysis.runs, outcome.already_done, outcome.ran,
-                             analysis.failed, analysis.unconverged,
-                             duration_text(outcome.wall_seconds), folder.string());
-    for (const std::string& line : convergence_table(analysis))
-      std::cout << line << '\n';
+    table = convergence_table(analysis);
     for (const std::string& n : analysis.notes)
-      std::cout << "note: " << n << '\n';
+      table.push_back("note: " + n);
   }
+  print_study_result(json_, output_, folder,
+                     {analysis.runs, analysis.failed, analysis.unconverged, analysis.notes},
+                     outcome, lines, table);
   return analysis.failed + analysis.unconverged > 0 ? 3 : 0;
 }
 

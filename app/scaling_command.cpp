@@ -231,6 +231,7 @@ int ScalingCommand::execute() const {
   write_scaling_file(output_, study, runs, analysis, options);
   write_scaling_report(folder, output_, study, runs, analysis, options);
 
+  nlohmann::json lines = nlohmann::json::array();
   if (json_) {
     const auto number = [](double x) {
       return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
@@ -242,7 +243,6 @@ int ScalingCommand::execute() const {
                             {"phi_inf_error", f.ok ? number(f.phi_inf_error) : nlohmann::json()},
                             {"reason", f.reason}};
     };
-    nlohmann::json lines = nlohmann::json::array();
     for (const TransitionScaling& l : analysis.lines) {
       nlohmann::json n = nlohmann::json::array(), exps = nlohmann::json::object();
       for (const SizeRow& r : l.sizes)
@@ -264,26 +264,11 @@ int ScalingCommand::execute() const {
                        {"fixed_nu", size_fit(l.fixed_nu)},
                        {"exponents", exps}});
     }
-    std::cout << nlohmann::json{{"output", output_},
-                                {"report", folder.string()},
-                                {"runs", analysis.runs},
-                                {"already_done", outcome.already_done},
-                                {"ran", outcome.ran},
-                                {"failed", analysis.failed},
-                                {"unconverged", analysis.unconverged},
-                                {"notes", analysis.notes},
-                                {"lines", lines}}
-                     .dump()
-              << '\n';
-  } else {
-    std::cout << fmt::format("{}: {} runs ({} already done, {} run now, {} failed, {} not "
-                             "converged) in {}; report in {}\n",
-                             output_, analysis.runs, outcome.already_done, outcome.ran,
-                             analysis.failed, analysis.unconverged,
-                             duration_text(outcome.wall_seconds), folder.string());
-    for (const std::string& line : scaling_table(analysis, options))
-      std::cout << line << '\n';
   }
+  print_study_result(json_, output_, folder,
+                     {analysis.runs, analysis.failed, analysis.unconverged, analysis.notes},
+                     outcome, lines,
+                     json_ ? std::vector<std::string>{} : scaling_table(analysis, options));
   return analysis.failed + analysis.unconverged > 0 ? 3 : 0;
 }
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <filesystem>
 #include <fmt/format.h>
+#include <iostream>
 #include <set>
 
 namespace bijam::app {
@@ -111,6 +112,32 @@ std::filesystem::path check_study_folders(const std::string& output, const std::
     throw InputError("gnuplot is not installed (not found on PATH); the report's figures need it "
                      "(Debian: apt-get install gnuplot-nox)");
   return folder;
+}
+
+void print_study_result(bool json, const std::string& output, const std::filesystem::path& report,
+                        const StudyCounts& counts, const BatchOutcome& outcome,
+                        const nlohmann::json& lines, const std::vector<std::string>& table) {
+  if (json) {
+    std::cout << nlohmann::json{{"output", output},
+                                {"report", report.string()},
+                                {"runs", counts.runs},
+                                {"already_done", outcome.already_done},
+                                {"ran", outcome.ran},
+                                {"failed", counts.failed},
+                                {"unconverged", counts.unconverged},
+                                {"notes", counts.notes},
+                                {"lines", lines}}
+                     .dump()
+              << '\n';
+    return;
+  }
+  std::cout << fmt::format("{}: {} runs ({} already done, {} run now, {} failed, {} not "
+                           "converged) in {}; report in {}\n",
+                           output, counts.runs, outcome.already_done, outcome.ran, counts.failed,
+                           counts.unconverged, duration_text(outcome.wall_seconds),
+                           report.string());
+  for (const std::string& line : table)
+    std::cout << line << '\n';
 }
 
 } // namespace bijam::app

@@ -1,7 +1,10 @@
 #pragma once
 
+#include "sweeps/batch_runner.hpp"
+
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -29,5 +32,18 @@ std::filesystem::path check_study_folders(const std::string& output, const std::
 
 // 75 s -> "1m15s", 4.2 s -> "4.2s".
 std::string duration_text(double seconds);
+
+// How many runs a study's analysis saw, and its notes.
+struct StudyCounts {
+  std::size_t runs = 0, failed = 0, unconverged = 0;
+  std::vector<std::string> notes;
+};
+
+// The closing output of a study command: with json, one object (output, report,
+// run counts, notes and the command's lines); otherwise a summary line, then the
+// table's lines.
+void print_study_result(bool json, const std::string& output, const std::filesystem::path& report,
+                        const StudyCounts& counts, const BatchOutcome& outcome,
+                        const nlohmann::json& lines, const std::vector<std::string>& table);
 
 } // namespace bijam::app
