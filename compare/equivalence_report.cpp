@@ -97,8 +97,18 @@ std::string regime_lines(const char* name, const RegimeSummary& s, const Equival
 std::string source_line(const char* tag, const CrosscheckSide* s) {
   if (!s)
     return fmt::format("- {}: not given\n", tag);
-  return fmt::format("- {}: `{}` ({}, {} runs)\n", tag, fs::path(s->source).filename().string(),
-                     s->label, s->runs.size());
+  // A side pooled from several files (pooled_side) names each: "a.h5 + b.h5".
+  std::string names;
+  const std::string& src = s->source;
+  for (std::size_t from = 0; from <= src.size();) {
+    std::size_t to = src.find(" + ", from);
+    if (to == std::string::npos)
+      to = src.size();
+    names += (names.empty() ? "`" : " + `") +
+             fs::path(src.substr(from, to - from)).filename().string() + "`";
+    from = to + 3;
+  }
+  return fmt::format("- {}: {} ({}, {} runs)\n", tag, names, s->label, s->runs.size());
 }
 
 std::string data_file(const Equivalence& e) {
