@@ -59,21 +59,43 @@ std::size_t first_persistent_failure(const std::vector<std::size_t>& order, std:
   return run > 0 ? order.size() - run : order.size();
 }
 
-} // namespace
-
-Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt) {
-  const auto& states = trace.states;
-  Transitions t;
-
-  // States without a packing fraction cannot be placed on the branch.
+// The states with a packing fraction (the others cannot be placed on the branch),
+// from the highest phi down; stable, so repeated phi keep their recorded order.
+std::vector<std::size_t> from_top(const std::vector<StateObservables>& states) {
   std::vector<std::size_t> order;
   order.reserve(states.size());
   for (std::size_t k = 0; k < states.size(); ++k)
     if (std::isfinite(states[k].phi))
       order.push_back(k);
-  // Stable, so that repeated phi keep the order they were recorded in.
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return states[a].phi > states[b].phi; });
+  return order;
+}
+
+} // namespace
+
+std::optional<double> settled_phi_j1(const Trace& trace, const LocatorOptions& opt) {
+  const auto& states = trace.states;
+  const std::vector<std::size_t> order = from_top(states);
+  const std::size_t persistence = std::max<std::size_t>(opt.persistence, 1);
+  if (order.empty() || !is_rigid(states[order.front()], opt))
+    return std::nullopt;
+  std::size_t run = 0;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    if (is_rigid(states[order[k]], opt)) {
+      run = 0;
+      continue;
+    }
+    if (++run == persistence)
+      return states[order[k - persistence]].phi;
+  }
+  return std::nullopt;
+}
+
+Transitions locate_transitions(const Trace& trace, const LocatorOptions& opt) {
+  const auto& states = trace.states;
+  Transitions t;
+  const std::vector<std::size_t> order = from_top(states);
   const std::size_t persistence = std::max<std::size_t>(opt.persistence, 1);
 
   const auto rigid = [&](std::size_t k) { return is_rigid(states[k], opt); };

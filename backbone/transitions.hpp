@@ -87,6 +87,12 @@ bool small_disks_joined(const StateObservables& s, const LocatorOptions& opt);
 // in these, or on an end of the trace.
 std::array<bool, 2> transition_flags(const StateObservables& s, const LocatorOptions& opt);
 
+// phi_J1 as soon as a branch recorded from its top settles it: the rigid stretch
+// that starts at the highest phi has been closed by `persistence` non-rigid states,
+// so no state added below them can move phi_J1, n_S at phi_J1 or phi_J2 (all read
+// above). nullopt while the stretch is open or when the top state is not rigid.
+std::optional<double> settled_phi_j1(const Trace& trace, const LocatorOptions& opt);
+
 // Locates phi_J1 and phi_J2 on a trace (any order of states; read from high phi
 // down, as along a decompression): phi_J1 is the lowest phi of the rigid stretch
 // that starts at the highest phi; phi_J2 the lowest phi above phi_J1 from which

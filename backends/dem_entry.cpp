@@ -62,6 +62,9 @@ public:
                        "stage II gives up (not converged) after this time, in t_c"),
         backend_option(cmd, group, "--sample-dphi", dem.sample_dphi,
                        "trace spacing in phi along stages III and IV (> 0)"),
+        backend_option(cmd, group, "--decompression-margin", dem.decompression_margin,
+                       "stage IV ends this far in phi below phi_J1 once the trace settles it, "
+                       "0 (decompress to phi0) or in [0.012, 1]"),
         backend_option(cmd, group, "--overlap-guard", dem.overlap_guard,
                        "stop as unstable once an overlap exceeds this fraction of the smaller "
                        "diameter, in [0, 2] (0: off)"),

@@ -78,6 +78,10 @@ void check_dem_settings(const RunRequest& r, const DemSettings& s) {
   if (!(s.sample_dphi > 0.0 && s.sample_dphi <= r.phi_max - r.phi0))
     throw InputError(fmt::format("sample spacing = {} must be positive and at most phi_max - phi0",
                                  s.sample_dphi));
+  if (!(s.decompression_margin == 0.0 || finite_in(s.decompression_margin, gas_window_bottom, 1.0)))
+    throw InputError(fmt::format("decompression margin = {} must be 0 (decompress to phi0) or lie "
+                                 "in [{}, 1], below the gas-pressure window",
+                                 s.decompression_margin, gas_window_bottom));
   if (!finite_in(s.reference_strain, 1e-6, 0.5) || s.reference_strain <= 0.0)
     throw InputError(fmt::format("reference strain = {} must lie in (0, 0.5]", s.reference_strain));
   if (!finite_in(s.overlap_guard, 0.0, 2.0))
@@ -197,8 +201,9 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   }
 
   // (III) and (IV): cosine ramps sampled every sample_dphi.
+  // `settled` says when a branch may end before its ramp does.
   auto branch = [&](const char* stage, RecordedBranch& rec, double l_from, double l_to,
-                    double rate) {
+                    double rate, auto&& settled) {
     begin_stage(stage, background);
     CosineRamp ramp = ramp_at_peak_rate(l_from, l_to, l0, rate / tc, 0.0);
     const double t_begin = sys.time();
@@ -211,7 +216,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     if (rec.trace.states.empty())
       rec.add(observe(), sys.packing(), sys.kinetic_energy());
     std::size_t done = 0;
-    sys.advance(steps, ramp, [&] {
+    const std::size_t taken = sys.advance(steps, ramp, [&] {
       ++done;
       const double phi = sys.phi();
       const double progressed = sign * (phi - phi_from);
@@ -219,6 +224,8 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
         rec.add(observe(), sys.packing(), sys.kinetic_energy());
         while (static_cast<double>(next) * dphi * (1.0 - 1e-12) <= progressed)
           ++next;
+        if (settled(rec.trace, phi))
+          return true;
       }
       if (progressed >= next_report) {
         next_report += 0.05;
@@ -228,18 +235,25 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
       }
       return false;
     });
-    end_stage(steps, t_begin);
+    end_stage(taken, t_begin);
+  };
+  const auto never = [](const Trace&, double) { return false; };
+  const auto j1_settled = [&](const Trace& trace, double phi) {
+    if (settings.decompression_margin <= 0.0)
+      return false;
+    const std::optional<double> j1 = settled_phi_j1(trace, loc);
+    return j1 && phi <= *j1 - settings.decompression_margin;
   };
 
   // Stage III's configurations are not needed: the transitions are read on IV.
   std::vector<RecordedBranch> branches;
   branches.reserve(2);
   branches.push_back(RecordedBranch::trace_only("compression"));
-  branch("III", branches[0], l0, l_max, settings.rate);
+  branch("III", branches[0], l0, l_max, settings.rate, never);
   branches.emplace_back("decompression", loc);
   RecordedBranch& decompression = branches[1];
   decompression.add(branches[0].trace.states.back(), sys.packing(), sys.kinetic_energy());
-  branch("IV", decompression, l_max, l0, settings.rate / settings.decompression_ratio);
+  branch("IV", decompression, l_max, l0, settings.rate / settings.decompression_ratio, j1_settled);
 
   RunResult& out = run.result();
   run.locate(decompression.trace, loc);
@@ -255,7 +269,8 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   if (out.transitions.count > 0) {
     std::vector<double> gas;
     for (const StateObservables& st : decompression.trace.states)
-      if (st.phi <= out.transitions.phi_j1 - 0.002 && st.phi >= out.transitions.phi_j1 - 0.012)
+      if (st.phi <= out.transitions.phi_j1 - gas_window_top &&
+          st.phi >= out.transitions.phi_j1 - gas_window_bottom)
         gas.push_back(st.pressure);
     if (!gas.empty()) {
       std::nth_element(gas.begin(), gas.begin() + gas.size() / 2, gas.end());
@@ -307,6 +322,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("relax_kinetic_threshold", settings.relax_kinetic_threshold);
   p.set("relax_max_time", settings.relax_max_time);
   p.set("sample_dphi", settings.sample_dphi);
+  p.set("decompression_margin", settings.decompression_margin);
   p.set("overlap_guard", settings.overlap_guard);
   p.set("skin", skin);
   p.set("rigidity_criterion", std::string("pressure"));

@@ -14,6 +14,11 @@ namespace bijam {
 // E*) = 1; times and rates in t_c, the undamped head-on collision time of two
 // large disks (Hertz: at a largest overlap of reference_strain d_L). Energies are
 // in the law's units (k d_L^2, E* d_L^3), the same as the trace's elastic energy.
+// The colliding gas's pressure is measured over [phi_J1 - bottom, phi_J1 - top]
+// of the decompression branch, clear of the decay of the last contacts.
+inline constexpr double gas_window_top = 0.002;
+inline constexpr double gas_window_bottom = 0.012;
+
 struct DemSettings {
   // Peak compression rate eps_dot * t_c (dimensionless). Halving the default moves
   // the mean phi_J1 of the 50:50 mixture (Hertz, N = 1000, seeds 1-3, paper
@@ -31,6 +36,12 @@ struct DemSettings {
   double v0 = 1e-2;             // initial velocities uniform in [-v0, v0] (units d_L / t_c)
   double relax_kinetic_threshold = 1e-12; // stage II ends below this KE per disk (law units)
   double sample_dphi = 1e-4;              // trace spacing in phi along stages III and IV
+  // Stage IV ends this far below phi_J1 once the trace has settled it (the rigid
+  // stretch closed by `persistence` unjammed samples): nothing recorded further
+  // down can move either transition, and the margin holds the gas-pressure window
+  // (0.002-0.012 below phi_J1) and room for re-analysis under other definitions.
+  // 0 decompresses all the way to phi0.
+  double decompression_margin = 0.02;
 
   // Rates are eps_dot = |dL/dt| / L(phi0), peak values of the cosine ramps.
   double compaction_rate = 1e-3; // stage I (phi_init -> phi0) peak rate

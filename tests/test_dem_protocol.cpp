@@ -53,7 +53,8 @@ TEST_CASE("the stages start and end at the requested phi, the traces span them",
   RunRequest r = small_request("hertz", 96, 2);
   r.phi0 = 0.72;
   r.phi_max = 0.93;
-  const DemSettings s = fast();
+  DemSettings s = fast();
+  s.decompression_margin = 0.0; // the whole of stage IV
   const RunResult out = run_dem(r, s);
   CHECK(out.backend == "dem");
   CHECK(out.contact == "hertz");
@@ -166,6 +167,35 @@ TEST_CASE("the result carries every setting and the states at the transitions", 
   CHECK(out.transitions.ns_j1_states >= 1);
 }
 
+TEST_CASE("stage IV ends the margin below a settled phi_J1 with the transitions of the "
+          "whole decompression",
+          "[dem][protocol]") {
+  const RunRequest r = small_request("hertz", 96, 3);
+  DemSettings whole = fast();
+  whole.decompression_margin = 0.0;
+  DemSettings cut = fast();
+  cut.decompression_margin = 0.015;
+  const RunResult a = run_dem(r, whole);
+  const RunResult b = run_dem(r, cut);
+  REQUIRE(a.transitions.count >= 1);
+  CHECK(b.transitions.count == a.transitions.count);
+  CHECK(b.transitions.phi_j1 == a.transitions.phi_j1);
+  CHECK(b.transitions.phi_j2 == a.transitions.phi_j2);
+  CHECK(b.transitions.ns_j1 == a.transitions.ns_j1);
+  CHECK(number(b, "gas_pressure_below_j1") == number(a, "gas_pressure_below_j1"));
+  // The cut branch is the whole one's first states, ending one sample past the margin.
+  const Trace* dec_a = a.trace("decompression");
+  const Trace* dec_b = b.trace("decompression");
+  REQUIRE(dec_b->states.size() < dec_a->states.size());
+  for (std::size_t k = 0; k < dec_b->states.size(); ++k)
+    CHECK(dec_b->states[k].pressure == dec_a->states[k].pressure);
+  const double end = number(b, "stage_IV_phi_end");
+  CHECK(end <= a.transitions.phi_j1 - cut.decompression_margin);
+  CHECK(end > a.transitions.phi_j1 - cut.decompression_margin - 1.5 * cut.sample_dphi);
+  CHECK(number(b, "stage_IV_steps") < number(a, "stage_IV_steps"));
+  CHECK(number(b, "decompression_margin") == 0.015);
+}
+
 TEST_CASE("same request same result, and the same seed gives the same initial disks as FIRE",
           "[dem][protocol]") {
   const RunRequest r = small_request("hertz", 64, 9);
@@ -195,6 +225,9 @@ TEST_CASE("bad DEM settings are input errors", "[dem][input]") {
     CHECK_THROWS_AS(run_dem(q, s), InputError);
   };
   rejects([](DemSettings& s, RunRequest&) { s.rate = 0.0; });
+  rejects([](DemSettings& s, RunRequest&) { s.decompression_margin = -0.01; });
+  rejects([](DemSettings& s, RunRequest&) { s.decompression_margin = 0.005; });
+  rejects([](DemSettings& s, RunRequest&) { s.decompression_margin = std::nan(""); });
   rejects([](DemSettings& s, RunRequest&) { s.rate = -1e-4; });
   rejects([](DemSettings& s, RunRequest&) { s.rate = std::nan(""); });
   rejects([](DemSettings& s, RunRequest&) { s.restitution = 0.0; });

@@ -422,3 +422,44 @@ TEST_CASE("the n_S threshold applies to N_S^c / N_S by default, to N_S^c / N on 
   lower.ns_threshold = 0.4;
   CHECK(locate_transitions(t, lower).count == 2);
 }
+
+TEST_CASE("phi_J1 is settled once persistence non-rigid states close the top stretch, and a "
+          "trace cut there gives the full trace's transitions",
+          "[transitions]") {
+  Profile pr;
+  pr.phi_c1 = 0.82005;
+  pr.phi_c2 = 0.85005;
+  Trace full = decompression(pr);
+  // A dip of two states inside the jammed part: shorter than the persistence of 3.
+  full.states[index_of(grid_above(0.83005))].pressure = 0.0;
+  full.states[index_of(grid_above(0.83005) - 1)].pressure = 0.0;
+  LocatorOptions opt = per_species();
+  opt.criterion = RigidityCriterion::Pressure;
+  opt.persistence = 3;
+  const Transitions expected = locate_transitions(full, opt);
+  REQUIRE(expected.count == 2);
+
+  // Grown state by state as the DEM records it: open until the third state
+  // below phi_J1, then settled at the full trace's phi_J1.
+  Trace grown{"decompression", {}};
+  std::size_t settled_at = 0;
+  for (std::size_t k = 0; k < full.states.size() && settled_at == 0; ++k) {
+    grown.states.push_back(full.states[k]);
+    if (const auto j1 = settled_phi_j1(grown, opt)) {
+      CHECK(*j1 == Approx(expected.phi_j1).margin(1e-15));
+      settled_at = k;
+    }
+  }
+  CHECK(settled_at == expected.index_j1 + 3);
+  const Transitions cut = locate_transitions(grown, opt);
+  CHECK(cut.count == expected.count);
+  CHECK(cut.phi_j1 == expected.phi_j1);
+  CHECK(*cut.phi_j2 == *expected.phi_j2);
+  CHECK(cut.ns_j1 == expected.ns_j1);
+
+  // Never settled when the top is not rigid, or while the stretch is open.
+  Trace unjammed{"decompression", {full.states.back()}};
+  CHECK_FALSE(settled_phi_j1(unjammed, opt).has_value());
+  Trace open{"decompression", {full.states.begin(), full.states.begin() + 50}};
+  CHECK_FALSE(settled_phi_j1(open, opt).has_value());
+}
