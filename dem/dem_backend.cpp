@@ -27,8 +27,9 @@ struct StageRecord {
   double phi_start = 0.0, phi_end = 0.0;
   double duration = 0.0; // t_c
   std::size_t steps = 0;
-  double dt = 0.0;   // t_c
-  double drag = 0.0; // 1/t_c
+  double dt = 0.0;             // t_c
+  double drag = 0.0;           // 1/t_c
+  std::size_t list_builds = 0; // neighbour-list rebuilds, the stage's other cost
 };
 
 } // namespace
@@ -153,6 +154,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     s.name = name;
     s.phi_start = sys.phi();
     s.drag = drag;
+    s.list_builds = sys.neighbours().builds();
     sys.set_stage(name);
     sys.set_drag(drag / tc);
     stages.push_back(s);
@@ -164,6 +166,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     s.steps = steps;
     s.duration = (sys.time() - t_begin) / tc;
     s.dt = sys.dt() / tc;
+    s.list_builds = sys.neighbours().builds() - s.list_builds;
   };
   // A cosine ramp in whole steps of at most dt, so it ends on its end point.
   auto ramp_steps = [&](CosineRamp& ramp) {
@@ -178,6 +181,14 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   {
     begin_stage("I", background);
     sys.set_overlap_guard(0.0);
+    // The gas of stage I moves its disks many skins between steps' worth of list
+    // checks (a rebuild every 5 steps at delta 0.15, a third of a whole run's
+    // time); a wider skin only adds pairs out of contact, which add exact zeros,
+    // so the run is the same to the bit. Capped so the grid still fits the box.
+    double r_max = 0.0;
+    for (double r : sys.packing().radius)
+      r_max = std::max(r_max, r);
+    sys.set_skin(std::max(skin, std::min({8.0 * skin, r_max, 0.45 * l0 - 2.0 * r_max})));
     CosineRamp ramp = ramp_at_peak_rate(l_init, l0, l0, settings.compaction_rate / tc, 0.0);
     const double t_begin = sys.time();
     const std::size_t steps = ramp_steps(ramp);
@@ -185,6 +196,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     end_stage(steps, t_begin);
   }
   sys.set_overlap_guard(settings.overlap_guard);
+  sys.set_skin(skin);
 
   // (II) Relaxation at phi0 until the kinetic energy per disk is below the threshold.
   {
@@ -202,8 +214,8 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
 
   // (III) and (IV): cosine ramps sampled every sample_dphi.
   // `settled` says when a branch may end before its ramp does.
-  auto branch = [&](const char* stage, RecordedBranch& rec, double l_from, double l_to,
-                    double rate, auto&& settled) {
+  auto branch = [&](const char* stage, RecordedBranch& rec, double l_from, double l_to, double rate,
+                    auto&& settled) {
     begin_stage(stage, background);
     CosineRamp ramp = ramp_at_peak_rate(l_from, l_to, l0, rate / tc, 0.0);
     const double t_begin = sys.time();
@@ -338,6 +350,7 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     p.set(k + "steps", static_cast<std::int64_t>(s.steps));
     p.set(k + "dt", s.dt);
     p.set(k + "background_damping", s.drag);
+    p.set(k + "list_builds", static_cast<std::int64_t>(s.list_builds));
   }
   p.set("steps", static_cast<std::int64_t>(sys.steps()));
   p.set("neighbour_rebuilds", static_cast<std::int64_t>(sys.neighbours().builds()));

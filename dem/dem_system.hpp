@@ -70,6 +70,8 @@ public:
             double skin);
 
   void set_dt(double dt) { dt_ = dt; }
+  // The list's skin from the next step on (a gas wants a wider one than a packing).
+  void set_skin(double skin) { list_.set_skin(skin); }
   void set_drag(double gamma_b) { drag_ = gamma_b; }
   // Overlap guard as a fraction of the smaller diameter of the pair; 0 switches it off.
   void set_overlap_guard(double fraction) { guard_ = fraction; }

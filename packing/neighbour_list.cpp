@@ -137,12 +137,18 @@ void NeighbourList::build(const Packing& p) {
   max_pair_range_ = 2.0 * r_max;
   size_at_build_ = n;
   ++builds_;
+  stale_ = false;
   static std::atomic<std::uint64_t> last_build_id{0};
   build_id_ = ++last_build_id;
 }
 
+void NeighbourList::set_skin(double skin) {
+  skin_ = skin;
+  stale_ = true;
+}
+
 bool NeighbourList::needs_rebuild(const Packing& p) const {
-  if (builds_ == 0 || p.size() != size_at_build_)
+  if (builds_ == 0 || stale_ || p.size() != size_at_build_)
     return true;
   // A pair outside the list was at least a + skin apart at the build (a = r_i + r_j).
   // After rescaling by s and moves of at most m (in box units) it is at least

@@ -29,6 +29,9 @@ public:
   // rescaling of the box, could have brought a pair from outside the list into contact.
   bool needs_rebuild(const Packing& p) const;
 
+  // A new skin takes effect at the next update, which rebuilds.
+  void set_skin(double skin);
+
   const std::vector<PairIndex>& pairs() const { return pairs_; }
   double skin() const { return skin_; }
   std::size_t builds() const { return builds_; }
@@ -44,6 +47,7 @@ private:
   double max_pair_range_ = 0.0; // 2 r_max
   std::size_t size_at_build_ = 0;
   std::size_t builds_ = 0;
+  bool stale_ = false; // the skin changed since the last build
   std::uint64_t build_id_ = 0;
   // Scratch kept between builds so that rebuilding allocates nothing.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
