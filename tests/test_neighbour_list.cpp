@@ -100,3 +100,19 @@ TEST_CASE("moves just under half the skin keep the list, just over rebuild it",
     CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(over, skin)));
   }
 }
+
+TEST_CASE("a new skin rebuilds the list at the next update, to the brute-force pairs of that skin",
+          "[packing][neighbours]") {
+  const Packing p = random_packing(composition_from_xs(0.3, 0.5, 400), 0.5, 3);
+  const double skin = default_skin(p);
+  NeighbourList list(skin);
+  CHECK(list.update(p));
+  CHECK_FALSE(list.update(p));
+  list.set_skin(4.0 * skin);
+  CHECK(list.needs_rebuild(p));
+  CHECK(list.update(p));
+  CHECK(list.skin() == 4.0 * skin);
+  CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, 4.0 * skin)));
+  CHECK(list.pairs().size() > brute_force_pairs(p, skin).size());
+  CHECK_FALSE(list.update(p));
+}
