@@ -9,8 +9,9 @@
 namespace bijam {
 
 // Disks placed uniformly at random (overlaps allowed) in a box of packing
-// fraction phi_init. Both backends start from this, so a seed names the same
-// initial disks for DEM and FIRE.
+// fraction phi_init, labelled in the order of a Hilbert curve over the box (so
+// the disks of each species are interleaved in memory, not grouped). Both
+// backends start from this, so a seed names the same initial disks for DEM and FIRE.
 Packing random_packing(const Composition& c, double phi_init, std::uint64_t seed);
 
 // Velocities uniform in [-v0, v0] per component, from a stream of the same seed
