@@ -81,9 +81,10 @@ TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002
 namespace {
 
 void check_two_transitions(BackboneRule rule) {
+  std::vector<double> dem_j1, fire_j1;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     RunRequest r;
-    r.composition = composition_from_xs(0.15, 0.1, 1000);
+    r.composition = composition_from_xs(0.1, 0.05, 1000);
     r.seed = seed;
     r.network.rule = rule;
     const RunResult d = run_dem(r, {});
@@ -94,17 +95,22 @@ void check_two_transitions(BackboneRule rule) {
                  << ", phi_J2 = " << f.transitions.phi_j2.value_or(0.0));
     CHECK(d.transitions.count == 2);
     CHECK(f.transitions.count == 2);
-    // Where both see the large disks jam, they agree on where.
-    CHECK(std::abs(d.transitions.phi_j1 - f.transitions.phi_j1) < 0.01);
+    dem_j1.push_back(d.transitions.phi_j1);
+    fire_j1.push_back(f.transitions.phi_j1);
   }
+  // Where both see the large disks jam, they agree on where, as seed means: one
+  // seed's two paths through the same disks differ by up to 0.015 here (160 large
+  // disks; seed 1: DEM 0.8857, FIRE 0.9004), the means by 0.002.
+  CHECK(std::abs(mean(dem_j1) - mean(fire_j1)) < 0.005);
 }
 
 } // namespace
 
-// Both backends with the default (pruned) backbone. With the paper's Z >= 4 class
-// neither sees n_S (of all disks) reach n_S* = 0.6 by phi_max = 0.95 (seed 1:
-// 0.38 DEM, 0.37 FIRE); test_fire_backend asserts that finding for FIRE.
-TEST_CASE("delta = 0.15, X_S = 0.1, N = 1000: two transitions by both backends",
+// Both backends with the default (pruned) backbone, deep inside the two-transition
+// region (delta 0.1, X_S 0.05: 4 of 4 seeds by FIRE and by overdamped DEM on the
+// equivalence map). At delta 0.15, X_S 0.1, near its edge, FIRE finds two in 1-4 of
+// 10 seeds and the paper-damped DEM in 13 of 16 (README, Definitions).
+TEST_CASE("delta = 0.1, X_S = 0.05, N = 1000: two transitions by both backends",
           "[dem][fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);
 }

@@ -105,7 +105,7 @@ namespace {
 void check_two_transitions(BackboneRule rule) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     RunRequest r;
-    r.composition = composition_from_xs(0.15, 0.1, 1000);
+    r.composition = composition_from_xs(0.1, 0.05, 1000);
     r.seed = seed;
     r.network.rule = rule;
     const RunResult res = run_fire(r, FireSettings{});
@@ -126,7 +126,11 @@ void check_two_transitions(BackboneRule rule) {
 
 } // namespace
 
-TEST_CASE("validation: delta = 0.15, X_S = 0.1 jams twice (default, pruned backbone)",
+// Deep inside the two-transition region: delta 0.1, X_S 0.05 (4 of 4 seeds on the
+// equivalence map). At delta 0.15, X_S 0.1, near the region's edge under the default
+// definitions since the relative force tolerance, FIRE finds two transitions in only
+// 1-4 of 10 seeds (README, Definitions), so that point no longer tests "jams twice".
+TEST_CASE("validation: delta = 0.1, X_S = 0.05 jams twice (default, pruned backbone)",
           "[fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);
 }
