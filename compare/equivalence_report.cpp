@@ -164,7 +164,10 @@ Figure maps_figure(const Equivalence& e) {
       "set xrange [-0.05:1.0]\n"
       "set yrange [0:1.0]\n"
       "set cbrange [{}:{}]\n"
-      "set cblabel '{{/Symbol D}}{{/Symbol f}}_{{J1}} = DEM - FIRE' offset -1, 0\n"
+      // The colour's meaning goes in the titles: a cblabel beside each colour box
+      // runs into the next panel or over the box's tick labels.
+      "unset cblabel\n"
+      "set rmargin 10\n"
       "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\n"
       "set grid lc rgb '#d0d0d0'\n"
       "set key below\n"
@@ -172,8 +175,9 @@ Figure maps_figure(const Equivalence& e) {
       "{}{}"
       "unset multiplot\n",
       e.has_paper ? 1400 : 760, e.has_paper ? 1400 : 760, dat(-lim), dat(lim), e.has_paper ? 2 : 1,
-      panel("overdamped DEM - FIRE", 3, 7),
-      e.has_paper ? panel("paper-damped DEM - FIRE", 5, 8) : std::string());
+      panel("{/Symbol D}{/Symbol f}_{J1} = overdamped DEM - FIRE", 3, 7),
+      e.has_paper ? panel("{/Symbol D}{/Symbol f}_{J1} = paper-damped DEM - FIRE", 5, 8)
+                  : std::string());
   return f;
 }
 
