@@ -5,6 +5,7 @@
 #include "packing/error.hpp"
 #include "packing/neighbour_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -202,6 +203,19 @@ RunResult reanalyse_run(const RunResult& run, const ReanalysisChoice& choice) {
   out.warnings.push_back(reanalysis_note(rule, loc));
   if (t.count == 0)
     out.warnings.push_back("the packing never jammed on the decompression branch");
+  // A DEM branch ends a margin below the phi_J1 of the run's own definitions; under
+  // others the rigid stretch can reach the branch's end, which is then no transition.
+  if (t.count >= 1) {
+    double lowest = branch->states[t.index_j1].phi;
+    for (const StateObservables& s : branch->states)
+      lowest = std::isfinite(s.phi) ? std::min(lowest, s.phi) : lowest;
+    if (branch->states[t.index_j1].phi <= lowest)
+      out.warnings.push_back(fmt::format(
+          "phi_J1 = {:.6f} is the lowest state the branch recorded: the packing is still rigid "
+          "there under these definitions, so the first transition lies lower; re-run it (DEM: "
+          "--decompression-margin 0 records the branch down to phi0)",
+          t.phi_j1));
+  }
   return out;
 }
 

@@ -101,6 +101,31 @@ TEST_CASE("re-analysis with the run's own definitions reproduces its transitions
   CHECK(none.transitions.phi_j1 == run.transitions.phi_j1);
 }
 
+TEST_CASE("a first transition at the end of the recorded branch is flagged, not reported as "
+          "found",
+          "[reanalysis]") {
+  RunRequest r;
+  r.composition = composition_from_xs(0.5, 0.3, 200);
+  r.seed = 2;
+  RunResult run = run_fire(r, FireSettings{});
+  REQUIRE(run.transitions.count >= 1);
+  auto has_end_warning = [](const RunResult& x) {
+    for (const std::string& w : x.warnings)
+      if (w.find("lowest state the branch recorded") != std::string::npos)
+        return true;
+    return false;
+  };
+  CHECK_FALSE(has_end_warning(reanalyse_run(run, ReanalysisChoice{})));
+  // Cut the branch at phi_J1, as a DEM branch ended too early for other definitions.
+  for (Trace& t : run.traces)
+    if (t.branch == "decompression")
+      std::erase_if(t.states,
+                    [&](const StateObservables& s) { return s.phi < run.transitions.phi_j1; });
+  run.state_j1.reset();
+  run.state_j2.reset();
+  CHECK(has_end_warning(reanalyse_run(run, ReanalysisChoice{})));
+}
+
 TEST_CASE("traces without the other rule's fractions are refused, not invented", "[reanalysis]") {
   RunRequest r;
   r.composition = composition_from_xs(0.5, 0.3, 100);
