@@ -36,6 +36,13 @@ EquivalenceCommand::EquivalenceCommand(CLI::App& parent) {
   command_->add_flag("--point-errors", point_errors_,
                      "each point's standard error from its own seeds, not the scatter pooled "
                      "over all points (with two seeds: one degree of freedom)");
+  command_
+      ->add_option("--count-rule", count_rule_,
+                   "when a point's transition counts agree: " + count_rule_names.names_text() +
+                       " (every seed the same count, or no significant excess of one side's "
+                       "second transitions by an exact sign test at 0.05, at the point and over "
+                       "the map); the report gives both")
+      ->capture_default_str();
   command_->add_option("--add-fire", more_fire_,
                        "another FIRE file with more seeds of the same points (repeatable)");
   command_->add_option("--add-overdamped", more_overdamped_,
@@ -51,6 +58,7 @@ int EquivalenceCommand::execute() const {
     throw InputError(fmt::format("--tolerance = {} must lie in [0, 0.1]", tolerance_));
   if (!(sigmas_ >= 0.0 && sigmas_ <= 10.0))
     throw InputError(fmt::format("--sigmas = {} must lie in [0, 10]", sigmas_));
+  const CountRule count_rule = count_rule_names.parse(count_rule_, "--count-rule");
   const auto folder = check_report_folder(output_, equivalence_report_marker);
   if (paper_.empty() && !more_paper_.empty())
     throw InputError("--add-paper needs the paper-damped DEM file as the third argument");
@@ -69,6 +77,7 @@ int EquivalenceCommand::execute() const {
   options.phi_tolerance = tolerance_;
   options.sigmas = sigmas_;
   options.pooled_errors = !point_errors_;
+  options.count_rule = count_rule;
   const Equivalence e = equivalence(fire, overdamped, paper ? &*paper : nullptr, options);
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); the report's maps need it "

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <iterator>
 #include <limits>
 #include <map>
+#include <set>
 #include <tuple>
 
 namespace bijam {
@@ -110,6 +112,29 @@ Difference difference_of(const SeedValues& a, const SeedValues& b) {
   return d;
 }
 
+// Same seeds are the same disks, so a pairwise difference is far more precise than
+// one of means: sides that share at least two seeds are compared on those alone.
+// Returns the runs left out.
+std::size_t keep_shared_seeds(Group& a, Group& b) {
+  auto seeds = [](const Group& g) {
+    std::set<std::uint64_t> out;
+    for (const CrosscheckRun* r : g.runs)
+      out.insert(r->seed);
+    return out;
+  };
+  const std::set<std::uint64_t> sa = seeds(a), sb = seeds(b);
+  std::vector<std::uint64_t> shared;
+  std::set_intersection(sa.begin(), sa.end(), sb.begin(), sb.end(), std::back_inserter(shared));
+  if (shared.size() < 2 || (shared.size() == sa.size() && shared.size() == sb.size()))
+    return 0;
+  std::size_t dropped = 0;
+  for (Group* g : {&a, &b})
+    dropped += std::erase_if(g->runs, [&](const CrosscheckRun* r) {
+      return !std::binary_search(shared.begin(), shared.end(), r->seed);
+    });
+  return dropped;
+}
+
 double magnitude(const Difference& d) {
   return d.present ? std::fabs(d.value) : -1.0;
 }
@@ -156,21 +181,26 @@ Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b) {
       continue;
     }
     matched_b[k] = 1;
+    Group pa = p, pb = gb[k];
     CrosscheckPoint pt;
+    pt.unshared = keep_shared_seeds(pa, pb);
     pt.delta = p.delta;
     pt.xs_requested = p.xs_requested;
     pt.xs = std::isfinite(p.xs) ? p.xs : gb[k].xs;
     pt.fn = std::isfinite(p.fn) ? p.fn : gb[k].fn;
     pt.n = p.n;
-    pt.a = cell_of(p);
-    pt.b = cell_of(gb[k]);
+    pt.a = cell_of(pa);
+    pt.b = cell_of(pb);
     pt.j1 = difference_of(pt.a.phi_j1, pt.b.phi_j1);
     pt.j2 = difference_of(pt.a.phi_j2, pt.b.phi_j2);
     pt.paired = same_seeds(pt.a.transitions, pt.b.transitions);
     if (pt.paired) {
       const std::map<std::uint64_t, double> other(pt.b.transitions.begin(), pt.b.transitions.end());
-      for (const auto& [s, x] : pt.a.transitions)
-        pt.count_mismatch += other.at(s) != x;
+      for (const auto& [s, x] : pt.a.transitions) {
+        pt.a_more += x > other.at(s);
+        pt.b_more += x < other.at(s);
+      }
+      pt.count_mismatch = pt.a_more + pt.b_more;
     } else if (pt.a.runs > 0 && pt.b.runs > 0) {
       pt.count_mismatch = (2 * pt.a.two > pt.a.runs) != (2 * pt.b.two > pt.b.runs);
     }
@@ -208,6 +238,7 @@ Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b) {
   for (std::size_t k = 0; k < c.points.size(); ++k) {
     const CrosscheckPoint& p = c.points[k];
     c.mismatches += p.count_mismatch > 0;
+    c.unshared += p.unshared;
     if (p.j1.present) {
       ++c.compared_j1;
       c.mean_j1 += p.j1.value;

@@ -59,7 +59,12 @@ struct CrosscheckPoint {
   // Paired (both sides finished the same seeds): seeds whose transition counts differ.
   // Unpaired: 1 if most runs of one side find two transitions and most of the other one.
   std::size_t count_mismatch = 0;
+  // Paired: of those seeds, the ones where A (B) finds more transitions than the other.
+  std::size_t a_more = 0, b_more = 0;
   bool paired = false;
+  // Runs left out because their seed is on one side only (the sides share at least
+  // two seeds, and are compared on those).
+  std::size_t unshared = 0;
 };
 
 struct Crosscheck {
@@ -71,6 +76,7 @@ struct Crosscheck {
   long worst_j1 = -1; // the index in points where |dphi_J1| is largest, -1 if none
   double max_abs_j2 = 0.0, mean_j2 = 0.0;
   std::size_t mismatches = 0; // points with a count mismatch
+  std::size_t unshared = 0;   // runs left out over all points (CrosscheckPoint::unshared)
 };
 
 // One side from several files of the same kind (more seeds of the same grid, run

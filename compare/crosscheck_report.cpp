@@ -183,13 +183,22 @@ std::string side_line(const char* tag, const CrosscheckSide& s) {
                      s.kind, s.label, s.runs.size(), failed);
 }
 
+std::string unshared_text(const Crosscheck& c) {
+  return c.unshared
+             ? fmt::format(" Where the files hold different seeds of a point, it is compared "
+                           "on the seeds both hold: {} run(s) of one file only are left "
+                           "out.",
+                           c.unshared)
+             : std::string();
+}
+
 std::string report_md(const CrosscheckSide& a, const CrosscheckSide& b, const Crosscheck& c) {
   std::string s = std::string(crosscheck_report_marker) + "\n";
   s += fmt::format("# Cross-check: {} against {}\n\n", side_name(a), side_name(b));
   s += fmt::format("Written by bijam {} (`bijam compare`).\n\n", version);
   s += side_line("A", a) + side_line("B", b) + "\n";
-  s += fmt::format("**{} grid point(s) in common** ({} only in A, {} only in B). {}.\n\n",
-                   c.points.size(), c.only_a, c.only_b, summary_line(a, b, c));
+  s += fmt::format("**{} grid point(s) in common** ({} only in A, {} only in B). {}.{}\n\n",
+                   c.points.size(), c.only_a, c.only_b, summary_line(a, b, c), unshared_text(c));
   s += "## Points, worst first\n\nPoints where the transition counts differ come first, then "
        "by |dphi_J1|. Differences are A - B; phi_J values are means ± standard deviations "
        "over the realisations.\n\n";
@@ -244,7 +253,7 @@ std::vector<std::string> crosscheck_summary(const CrosscheckSide& a, const Cross
                               "{} only in B",
                               a.source, a.label, b.source, b.label, c.points.size(), c.only_a,
                               c.only_b));
-  lines.push_back(summary_line(a, b, c));
+  lines.push_back(summary_line(a, b, c) + unshared_text(c));
   lines.push_back("worst points (delta, X_S, N: dphi_J1, dphi_J2, two transitions A / B):");
   for (std::size_t k = 0; k < c.points.size() && k < worst; ++k) {
     const CrosscheckPoint& p = c.points[k];

@@ -1,5 +1,7 @@
 #include "compare/equivalence.hpp"
 
+#include "compare/sign_test.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -27,6 +29,7 @@ std::string count_text(const CrosscheckCell& c) {
 struct Pooled {
   double sd = std::numeric_limits<double>::quiet_NaN();
   std::size_t dof = 0;
+  std::size_t unshared = 0; // carried along: runs left out for lack of a partner seed
 };
 
 Pooled pooled_scatter(const std::vector<CrosscheckPoint>& points) {
@@ -49,10 +52,39 @@ bool within(double value, double error, const EquivalenceOptions& o) {
          (std::isfinite(error) && error > 0.0 && std::fabs(value) <= o.sigmas * error);
 }
 
-RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o, const Pooled& pooled) {
+// Over the paired seeds of every point: how many differ each way, and whether that
+// split shows one side finding more second transitions than the other.
+struct MapSplit {
+  std::size_t a_more = 0, b_more = 0;
+  bool biased = false;
+};
+
+MapSplit map_split(const std::vector<CrosscheckPoint>& points, const EquivalenceOptions& o) {
+  MapSplit m;
+  for (const CrosscheckPoint& p : points)
+    if (p.paired) {
+      m.a_more += p.a_more;
+      m.b_more += p.b_more;
+    }
+  m.biased = sign_test_p(m.a_more, m.b_more) < o.count_alpha;
+  return m;
+}
+
+RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o, const Pooled& pooled,
+                    const MapSplit& map) {
   RegimeVerdict v;
   v.present = true;
-  v.counts_agree = p.count_mismatch == 0;
+  v.counts_agree_every_seed = p.count_mismatch == 0;
+  v.dem_more = p.a_more;
+  v.fire_more = p.b_more;
+  v.count_p = sign_test_p(p.a_more, p.b_more);
+  // Unpaired sides have no seed to test: their majorities are compared instead. Once
+  // the map shows one side finding more second transitions, a differing seed anywhere
+  // is that excess, not chance.
+  v.counts_agree_sign_test =
+      p.paired && !map.biased ? v.count_p >= o.count_alpha : v.counts_agree_every_seed;
+  v.counts_agree =
+      o.count_rule == CountRule::SignTest ? v.counts_agree_sign_test : v.counts_agree_every_seed;
   const double own = p.j1.present && std::isfinite(p.j1.error) ? p.j1.error : 0.0;
   const double shared = p.j1.pairs > 0 && std::isfinite(pooled.sd)
                             ? pooled.sd / std::sqrt(static_cast<double>(p.j1.pairs))
@@ -67,6 +99,14 @@ RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o, const
     // since one just above the minimum gap is a definition at its edge, not physics.
     const bool dem_two = p.a.two > p.b.two;
     const CrosscheckCell& with = dem_two ? p.a : p.b;
+    const std::string split =
+        p.paired ? fmt::format(" (seeds differing: {} DEM's, {} FIRE's; sign test p = {:.2g}{})",
+                               p.a_more, p.b_more, v.count_p,
+                               map.biased ? fmt::format("; over the map {} : {}, one side finds "
+                                                        "more",
+                                                        map.a_more, map.b_more)
+                                          : std::string())
+                 : std::string();
     std::string edge;
     if (with.j2.count > 0 && with.j1.count > 0) {
       const double gap = with.j2.mean - with.j1.mean;
@@ -86,10 +126,10 @@ RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o, const
                                   " of it: a borderline second transition)"
                             : "");
     }
-    why.push_back(fmt::format("transition counts differ: DEM {}, FIRE {}; the second transition "
-                              "is {}'s only{}{}",
-                              count_text(p.a), count_text(p.b), dem_two ? "DEM" : "FIRE", edge,
-                              ns));
+    why.push_back(fmt::format("transition counts differ: DEM {}, FIRE {}{}; the second "
+                              "transition is {}'s only{}{}",
+                              count_text(p.a), count_text(p.b), split, dem_two ? "DEM" : "FIRE",
+                              edge, ns));
   }
   if (!p.j1.present)
     why.push_back("phi_J1 missing on one side (a failed or never-jammed run)");
@@ -121,6 +161,13 @@ RegimeSummary summarise(const std::vector<EquivalencePoint>& points, bool paper,
       continue;
     ++s.points;
     s.counts_agree += v.counts_agree;
+    s.counts_agree_every_seed += v.counts_agree_every_seed;
+    s.counts_agree_sign_test += v.counts_agree_sign_test;
+    if (cp->paired) {
+      s.paired_seeds += cp->a.runs;
+      s.dem_more += v.dem_more;
+      s.fire_more += v.fire_more;
+    }
     s.j1_agree += v.j1_agree;
     s.both_agree += v.counts_agree && v.j1_agree;
     s.j1_agree_own_error += v.j1_agree_own_error;
@@ -133,9 +180,11 @@ RegimeSummary summarise(const std::vector<EquivalencePoint>& points, bool paper,
   }
   if (with_j1)
     s.mean_j1 /= static_cast<double>(with_j1);
+  s.count_p = sign_test_p(s.dem_more, s.fire_more);
   const auto need = o.required_fraction * static_cast<double>(s.points);
   s.passes = s.points > 0 && static_cast<double>(s.counts_agree) >= need &&
-             static_cast<double>(s.j1_agree) >= need;
+             static_cast<double>(s.j1_agree) >= need &&
+             (o.count_rule != CountRule::SignTest || s.count_p >= o.count_alpha);
   return s;
 }
 
@@ -150,15 +199,18 @@ Equivalence equivalence(const CrosscheckSide& fire, const CrosscheckSide& overda
   // Each DEM regime against FIRE, its points merged into one row per grid point.
   auto add = [&](const CrosscheckSide& dem, std::optional<CrosscheckPoint> EquivalencePoint::*slot,
                  RegimeVerdict EquivalencePoint::*verdict) {
-    const std::vector<CrosscheckPoint> points = crosscheck(dem, fire).points;
-    const Pooled pooled = pooled_scatter(points);
+    const Crosscheck c = crosscheck(dem, fire);
+    const std::vector<CrosscheckPoint>& points = c.points;
+    Pooled pooled = pooled_scatter(points);
+    pooled.unshared = c.unshared;
+    const MapSplit split = map_split(points, options);
     for (const CrosscheckPoint& p : points) {
       EquivalencePoint& q = by_key[key_of(p)];
       q.delta = p.delta;
       q.xs_requested = p.xs_requested;
       q.n = p.n;
       q.*slot = p;
-      q.*verdict = judge(p, options, pooled);
+      q.*verdict = judge(p, options, pooled, split);
     }
     return pooled;
   };
@@ -171,9 +223,11 @@ Equivalence equivalence(const CrosscheckSide& fire, const CrosscheckSide& overda
   e.overdamped = summarise(e.points, false, options);
   e.overdamped.pooled_sd = od.sd;
   e.overdamped.pooled_dof = od.dof;
+  e.overdamped.unshared = od.unshared;
   e.paper = summarise(e.points, true, options);
   e.paper.pooled_sd = pp.sd;
   e.paper.pooled_dof = pp.dof;
+  e.paper.unshared = pp.unshared;
   return e;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "compare/crosscheck.hpp"
+#include "packing/name_table.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -11,6 +12,18 @@
 // minimisation gives? Overdamped DEM - FIRE and paper-damped DEM - FIRE at every
 // common grid point, paired by seed (same seed = same initial disks).
 namespace bijam {
+
+// When a point's transition counts agree. EverySeed: every paired seed finds the
+// same number of transitions in both files. SignTest: the seeds that differ are
+// not significantly more often one side's extra second transition than the
+// other's (exact two-sided sign test at count_alpha), at the point and over the
+// whole map. Where the count is decided by a few small disks either way (n_S1 at
+// n_S*), the same physics gives a seed's count by chance on each side, and
+// EverySeed fails there more often the more seeds are run; SignTest asks whether
+// the two sides find second transitions equally often.
+enum class CountRule { EverySeed, SignTest };
+inline constexpr NameTable<CountRule, 2> count_rule_names{
+    {{{CountRule::EverySeed, "every-seed"}, {CountRule::SignTest, "sign-test"}}}};
 
 struct EquivalenceOptions {
   double phi_tolerance = 0.002; // |DEM - FIRE| of phi_J1 at or below this agrees...
@@ -23,6 +36,8 @@ struct EquivalenceOptions {
   // degree of freedom per point.
   bool pooled_errors = true;
   double required_fraction = 0.9; // of the points, for the overall verdict
+  CountRule count_rule = CountRule::EverySeed;
+  double count_alpha = 0.05; // SignTest: a split whose p-value is below this differs
   // n_S* of the second-transition rule the files were analysed with: a count
   // mismatch where n_S1 lies within ns_margin of it is named borderline.
   double ns_threshold = 0.6;
@@ -31,12 +46,16 @@ struct EquivalenceOptions {
 
 // One DEM regime against FIRE at one grid point.
 struct RegimeVerdict {
-  bool present = false;            // the point is in both files
-  bool counts_agree = false;       // every paired seed finds the same number of transitions
-  bool j1_agree = false;           // phi_J1 within the tolerance or the sigmas
-  bool j1_agree_own_error = false; // the same with the point's own standard error
-  double j1_error = 0.0;           // the standard error the verdict used
-  std::string verdict;             // "agree", or what differs and its likely cause
+  bool present = false;      // the point is in both files
+  bool counts_agree = false; // by options.count_rule
+  bool counts_agree_every_seed = false;
+  bool counts_agree_sign_test = false;
+  std::size_t dem_more = 0, fire_more = 0; // paired seeds where that side finds more transitions
+  double count_p = 1.0;                    // the sign test's p-value of that split
+  bool j1_agree = false;                   // phi_J1 within the tolerance or the sigmas
+  bool j1_agree_own_error = false;         // the same with the point's own standard error
+  double j1_error = 0.0;                   // the standard error the verdict used
+  std::string verdict;                     // "agree", or what differs and its likely cause
 };
 
 struct EquivalencePoint {
@@ -56,6 +75,15 @@ struct RegimeSummary {
   double pooled_sd = 0.0;
   std::size_t pooled_dof = 0;
   std::size_t j1_agree_own_error = 0; // points agreeing with their own errors instead
+  // Under each count rule, whatever the verdict used.
+  std::size_t counts_agree_every_seed = 0, counts_agree_sign_test = 0;
+  // Over every paired seed of the map: how many there are, how many differ each way,
+  // and the sign test of that split (SignTest fails the whole map below count_alpha).
+  std::size_t paired_seeds = 0, dem_more = 0, fire_more = 0;
+  double count_p = 1.0;
+  // Runs left out where one file holds seeds of a point the other lacks (the point
+  // is compared on the seeds both hold).
+  std::size_t unshared = 0;
 };
 
 struct Equivalence {

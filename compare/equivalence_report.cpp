@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <set>
 
 namespace bijam {
 
@@ -75,18 +76,33 @@ std::string percent(std::size_t k, std::size_t n) {
 
 std::string regime_lines(const char* name, const RegimeSummary& s, const EquivalenceOptions& o,
                          bool bar) {
+  const bool sign = o.count_rule == CountRule::SignTest;
   std::string out = fmt::format(
-      "- **{}**: transition counts agree at {}; phi_J1 agrees (within {} or {} standard "
+      "- **{}**: transition counts agree at {} ({}); phi_J1 agrees (within {} or {} standard "
       "errors) at {}; both at {}. Mean DEM - FIRE of phi_J1 {:+.4f}; {} point(s) differ by more "
       "than {} standard errors.",
-      name, percent(s.counts_agree, s.points), o.phi_tolerance, o.sigmas,
-      percent(s.j1_agree, s.points), percent(s.both_agree, s.points), s.mean_j1, s.significant_j1,
-      o.sigmas);
+      name, percent(s.counts_agree, s.points),
+      sign ? "no significant excess of one side's second transitions" : "every seed the same",
+      o.phi_tolerance, o.sigmas, percent(s.j1_agree, s.points), percent(s.both_agree, s.points),
+      s.mean_j1, s.significant_j1, o.sigmas);
+  out += fmt::format(
+      " Counts under the other rule ({}): {}. Of {} paired seeds over the map, {} differ in "
+      "their count: {} with the extra transition on DEM's side, {} on FIRE's (sign test p = "
+      "{:.2g}{}).",
+      sign ? "every seed the same" : "sign test",
+      percent(sign ? s.counts_agree_every_seed : s.counts_agree_sign_test, s.points),
+      s.paired_seeds, s.dem_more + s.fire_more, s.dem_more, s.fire_more, s.count_p,
+      s.count_p < o.count_alpha ? fmt::format(": one side finds more, at {:g}", o.count_alpha)
+                                : std::string(": neither side finds more"));
   if (o.pooled_errors)
     out += fmt::format(" Standard errors from the per-seed differences pooled over the points "
                        "(one seed's scatter {:.4f}, {} degrees of freedom); with each point's "
                        "own error instead, phi_J1 agrees at {}.",
                        s.pooled_sd, s.pooled_dof, percent(s.j1_agree_own_error, s.points));
+  if (s.unshared)
+    out += fmt::format(" Compared on the seeds both files hold: {} run(s) of one file only left "
+                       "out.",
+                       s.unshared);
   if (bar)
     out +=
         fmt::format(" Verdict: **{}** (needs {:.0f} % on both).",
@@ -98,16 +114,23 @@ std::string source_line(const char* tag, const CrosscheckSide* s) {
   if (!s)
     return fmt::format("- {}: not given\n", tag);
   // A side pooled from several files (pooled_side) names each: "a.h5 + b.h5".
-  std::string names;
+  std::vector<std::string> paths;
   const std::string& src = s->source;
   for (std::size_t from = 0; from <= src.size();) {
     std::size_t to = src.find(" + ", from);
     if (to == std::string::npos)
       to = src.size();
-    names += (names.empty() ? "`" : " + `") +
-             fs::path(src.substr(from, to - from)).filename().string() + "`";
+    paths.push_back(src.substr(from, to - from));
     from = to + 3;
   }
+  // File names alone, unless two of them are the same name in different folders.
+  std::set<std::string> seen;
+  bool clash = false;
+  for (const std::string& p : paths)
+    clash |= !seen.insert(fs::path(p).filename().string()).second;
+  std::string names;
+  for (const std::string& p : paths)
+    names += (names.empty() ? "`" : " + `") + (clash ? p : fs::path(p).filename().string()) + "`";
   return fmt::format("- {}: {} ({}, {} runs)\n", tag, names, s->label, s->runs.size());
 }
 
@@ -143,7 +166,7 @@ Figure maps_figure(const Equivalence& e) {
         "set title '{}'\n"
         "plot 'maps.dat' using 2:1:{} with points pt 5 ps 3.2 lc palette notitle, \\\n"
         "     '' using 2:(${} > 0 ? $1 : NaN) with points pt 6 ps 4 lw 2 lc rgb 'black' "
-        "title 'transition counts differ'\n",
+        "title 'transition count differs at some seed'\n",
         title, value, mismatch);
   };
   Figure f;
@@ -232,9 +255,20 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
       "and whose mechanical signal (FIRE: minimised energy per disk; DEM: pressure) is above "
       "its threshold; phi_J2 where n_S reaches n_S*. FIRE brackets phi_J1 to its "
       "--j1-resolution by bisection; DEM resolves it to its sample spacing. A point's "
-      "transition counts agree when every seed finds the same number of transitions in both "
-      "files; phi_J1 agrees when |DEM - FIRE| <= {} or <= {} standard errors of the paired "
-      "difference{}.\n",
+      "transition counts agree {}; phi_J1 agrees when |DEM - FIRE| <= {} or <= {} standard "
+      "errors of the paired difference{}.\n",
+      o.count_rule == CountRule::SignTest
+          ? fmt::format(
+                "(--count-rule sign-test) unless the seeds whose counts differ are "
+                "significantly more often one side's extra second transition than the "
+                "other's: exact two-sided sign test at {:g}, at the point and over all paired "
+                "seeds of the map (with few seeds a point's test can only reject a one-sided "
+                "split of at least 6 of 6 seeds: the map-wide test carries the power)",
+                o.count_alpha)
+          : std::string("(--count-rule every-seed) when every seed finds the same number of "
+                        "transitions in both files; where n_S1 sits at n_S* a seed's count is "
+                        "a coin flip on both sides, and that rule fails there more often the "
+                        "more seeds are run (the sign test's numbers are given beside it)"),
       o.phi_tolerance, o.sigmas,
       o.pooled_errors
           ? ", the standard error of a point being s / sqrt(n): s the scatter of one seed's "
@@ -260,9 +294,12 @@ std::vector<std::string> equivalence_summary(const Equivalence& e) {
   std::vector<std::string> out;
   auto line = [&](const char* name, const RegimeSummary& s) {
     out.push_back(fmt::format(
-        "{}: counts agree at {} of {} points, phi_J1 at {}; mean DEM - "
-        "FIRE {:+.4f}{}",
-        name, s.counts_agree, s.points, s.j1_agree, s.mean_j1,
+        "{}: counts agree at {} of {} points ({}; {} every seed, {} sign test), phi_J1 at {}; "
+        "seeds with an extra transition DEM {}, FIRE {} (p = {:.2g}); mean DEM - FIRE "
+        "{:+.4f}{}",
+        name, s.counts_agree, s.points, count_rule_names.name(e.options.count_rule),
+        s.counts_agree_every_seed, s.counts_agree_sign_test, s.j1_agree, s.dem_more, s.fire_more,
+        s.count_p, s.mean_j1,
         &s == &e.overdamped ? (s.passes ? "; equivalent" : "; not shown equivalent") : ""));
   };
   line("overdamped DEM - FIRE", e.overdamped);

@@ -1,5 +1,6 @@
 // The equivalence verdicts on hand-made sides, where every difference is known.
 #include "compare/equivalence.hpp"
+#include "compare/sign_test.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -163,4 +164,112 @@ TEST_CASE("equivalence: files with more seeds pool into one side, the same packi
   const CrosscheckSide again = side("c.h5", {run(0.5, 0.3, 2, 1, 0.851)});
   CHECK_THROWS_WITH(pooled_side({a, again}),
                     Catch::Contains("'a.h5' and 'c.h5' both hold") && Catch::Contains("seed 2"));
+}
+
+TEST_CASE("sign test: exact two-sided binomial p-values", "[equivalence]") {
+  CHECK(sign_test_p(0, 0) == 1.0);
+  CHECK(sign_test_p(3, 3) == 1.0);
+  CHECK(sign_test_p(1, 0) == 1.0);
+  CHECK(sign_test_p(6, 0) == Approx(2.0 / 64.0).epsilon(1e-12));
+  CHECK(sign_test_p(0, 5) == Approx(2.0 / 32.0).epsilon(1e-12));
+  // 2 (1 + 12 + 66) / 4096: the two tails of 10 : 2 out of 12.
+  CHECK(sign_test_p(10, 2) == Approx(2.0 * 79.0 / 4096.0).epsilon(1e-12));
+  CHECK(sign_test_p(2, 10) == sign_test_p(10, 2));
+}
+
+TEST_CASE("equivalence: counts by every seed or by the sign test, at the point and over the map",
+          "[equivalence]") {
+  // Twenty points of six seeds, phi_J1 equal. Borderline points, where each side
+  // finds a second transition on a different seed, fail every-seed but not the
+  // sign test. Then: the same borderline points, but DEM's extra transitions
+  // outnumber FIRE's over the map (13 : 1), which the map-wide test rejects; and
+  // one point where DEM has a second transition on all six seeds and FIRE on none.
+  auto grid = [](int borderline, int one_sided, bool all_six) {
+    std::vector<CrosscheckRun> fire, dem;
+    for (int k = 0; k < 20; ++k) {
+      const double delta = 0.04 * (k + 1);
+      for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        int f = 1, d = 1;
+        if (k < borderline) {
+          f = seed == 1 ? 2 : 1; // one seed each way
+          d = seed == 2 ? 2 : 1;
+        } else if (k < borderline + one_sided) {
+          d = seed <= 2 ? 2 : 1; // DEM only, two seeds
+        }
+        if (all_six && k == 19)
+          d = 2;
+        fire.push_back(run(delta, 0.1, seed, f, 0.9, f == 2 ? 0.91 : std::nan("")));
+        dem.push_back(run(delta, 0.1, seed, d, 0.9, d == 2 ? 0.91 : std::nan("")));
+      }
+    }
+    return std::pair{side("fire", fire), side("dem", dem)};
+  };
+  EquivalenceOptions sign;
+  sign.count_rule = CountRule::SignTest;
+
+  const auto [f1, d1] = grid(3, 0, false);
+  const Equivalence strict = equivalence(f1, d1, nullptr);
+  CHECK(strict.overdamped.counts_agree == 17);
+  CHECK(strict.overdamped.counts_agree_every_seed == 17);
+  CHECK(strict.overdamped.counts_agree_sign_test == 20);
+  CHECK_FALSE(strict.overdamped.passes); // 85 %
+  CHECK(strict.overdamped.paired_seeds == 120);
+  CHECK(strict.overdamped.dem_more == 3);
+  CHECK(strict.overdamped.fire_more == 3);
+  CHECK(strict.overdamped.count_p == 1.0);
+  const Equivalence tested = equivalence(f1, d1, nullptr, sign);
+  CHECK(tested.overdamped.counts_agree == 20);
+  CHECK(tested.overdamped.passes);
+  CHECK(tested.points[0].overdamped_verdict.verdict == "agree");
+  CHECK(tested.points[0].overdamped_verdict.count_p == 1.0);
+
+  // Over the map DEM's extra transitions win 3 + 2 x 5 = 13 to 3 (p = 0.021):
+  // no point alone is significant, the map is.
+  const auto [f2, d2] = grid(3, 5, false);
+  const Equivalence biased = equivalence(f2, d2, nullptr, sign);
+  // Each point alone passes its sign test; with the map's excess shown, every point
+  // whose seeds differ disagrees.
+  CHECK(biased.overdamped.counts_agree == 12);
+  CHECK(biased.overdamped.counts_agree_sign_test == 12);
+  CHECK_THAT(biased.points[0].overdamped_verdict.verdict,
+             Catch::Contains("over the map 13 : 3, one side finds more"));
+  CHECK(biased.overdamped.dem_more == 13);
+  CHECK(biased.overdamped.fire_more == 3);
+  CHECK(biased.overdamped.count_p == Approx(sign_test_p(13, 3)));
+  CHECK(biased.overdamped.count_p < 0.05);
+  CHECK_FALSE(biased.overdamped.passes);
+
+  // Six of six seeds one way fails the point's own test (p = 1/32).
+  const auto [f3, d3] = grid(0, 0, true);
+  const Equivalence six = equivalence(f3, d3, nullptr, sign);
+  const RegimeVerdict& last = six.points.back().overdamped_verdict;
+  CHECK_FALSE(last.counts_agree);
+  CHECK(last.count_p == Approx(1.0 / 32.0));
+  CHECK_THAT(last.verdict, Catch::Contains("seeds differing: 6 DEM's, 0 FIRE's"));
+}
+
+TEST_CASE("crosscheck: sides with different seeds are paired on the seeds both hold",
+          "[equivalence]") {
+  // FIRE seeds 1-3, DEM seeds 1-2 (+0.001 and +0.002 above FIRE's): paired on 1
+  // and 2, seed 3 left out. Sharing a single seed, the sides are compared by their
+  // means instead.
+  const CrosscheckSide f = side("fire", {run(0.5, 0.3, 1, 1, 0.850), run(0.5, 0.3, 2, 1, 0.852),
+                                         run(0.5, 0.3, 3, 2, 0.860, 0.87)});
+  const CrosscheckSide d = side("dem", {run(0.5, 0.3, 1, 1, 0.851), run(0.5, 0.3, 2, 1, 0.854)});
+  const Crosscheck c = crosscheck(d, f);
+  REQUIRE(c.points.size() == 1);
+  const CrosscheckPoint& p = c.points[0];
+  CHECK(p.paired);
+  CHECK(p.unshared == 1);
+  CHECK(c.unshared == 1);
+  CHECK(p.b.runs == 2);
+  CHECK(p.j1.pairs == 2);
+  CHECK(p.j1.value == Approx(0.0015));
+  CHECK(p.count_mismatch == 0);
+  const CrosscheckSide d1 = side("dem", {run(0.5, 0.3, 1, 1, 0.851), run(0.5, 0.3, 4, 1, 0.853)});
+  const CrosscheckPoint q = crosscheck(d1, f).points[0];
+  CHECK_FALSE(q.paired);
+  CHECK(q.unshared == 0);
+  CHECK(q.j1.pairs == 0);
+  CHECK(q.j1.value == Approx(0.852 - (0.850 + 0.852 + 0.860) / 3.0));
 }
