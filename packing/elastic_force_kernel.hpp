@@ -60,7 +60,9 @@ void pair_terms(std::size_t m, const PairIndex* __restrict pr, const double* __r
     const double d2 = dx * dx + dy * dy;
     const bool touching = d2 < rsum * rsum;
     // Away from contact the distance only needs to be non-zero: it multiplies zero.
-    const double d = std::sqrt(touching ? d2 : rsum * rsum);
+    // Selecting after the root, not before it: GCC if-converts sqrt(select) into two
+    // roots and a blend, and the divider the roots share bounds this loop.
+    const double d = touching ? std::sqrt(d2) : rsum;
     const double alpha = touching ? rsum - d : 0.0;
     const double reff = rf[k];
     const PairTerms t = law.pair(alpha, reff);
