@@ -29,7 +29,6 @@ void NeighbourList::build(const Packing& p) {
   const std::size_t n = p.size();
   const double box = p.box;
   const double inv_box = 1.0 / box;
-  pairs_.clear();
   wrapped_.resize(2 * n);
   for (std::size_t k = 0; k < 2 * n; ++k)
     wrapped_[k] = p.pos[k] - box * std::floor(p.pos[k] * inv_box);
@@ -82,12 +81,20 @@ void NeighbourList::build(const Packing& p) {
       cell_members_[member_base + fill[cell_of_[i]]++] = i;
   }
 
+  // Each candidate is written and kept only if in range: whether it is, is a coin
+  // flip a branch would mispredict about every other time. `room` makes sure a
+  // disk's candidates fit before its cells are swept.
+  std::size_t found = 0;
+  auto room = [&](std::size_t candidates) {
+    if (found_.size() < found + candidates)
+      found_.resize(2 * (found + candidates));
+  };
   auto consider = [&](std::uint32_t i, std::uint32_t j) {
     double dx = minimum_image(p.pos[2 * i] - p.pos[2 * j], box, inv_box);
     double dy = minimum_image(p.pos[2 * i + 1] - p.pos[2 * j + 1], box, inv_box);
     const double range = p.radius[i] + p.radius[j] + skin_;
-    if (dx * dx + dy * dy < range * range)
-      pairs_.push_back({i, j});
+    found_[found] = {i, j};
+    found += dx * dx + dy * dy < range * range ? 1 : 0;
   };
 
   for (std::size_t b = 0; b < groups.size(); ++b) {
@@ -103,6 +110,7 @@ void NeighbourList::build(const Packing& p) {
           a == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
       for (std::uint32_t i : gb.members) {
         if (ga.cells == 0) {
+          room(ga.members.size());
           for (std::uint32_t j : ga.members)
             if (!same || j > i)
               consider(i, j);
@@ -111,6 +119,16 @@ void NeighbourList::build(const Packing& p) {
         const double per_cell = ga.cells * inv_box;
         const int cx = std::min(static_cast<int>(wrapped_[2 * i] * per_cell), ga.cells - 1);
         const int cy = std::min(static_cast<int>(wrapped_[2 * i + 1] * per_cell), ga.cells - 1);
+        std::size_t candidates = 0;
+        for (int oy = -1; oy <= 1; ++oy)
+          for (int ox = -1; ox <= 1; ++ox) {
+            const std::size_t c =
+                grid_offset[a] +
+                static_cast<std::size_t>(((cy + oy + ga.cells) % ga.cells) * ga.cells +
+                                         (cx + ox + ga.cells) % ga.cells);
+            candidates += cell_start_[c + 1] - cell_start_[c];
+          }
+        room(candidates);
         for (int oy = -1; oy <= 1; ++oy) {
           const int y = (cy + oy + ga.cells) % ga.cells;
           for (int ox = -1; ox <= 1; ++ox) {
@@ -126,9 +144,23 @@ void NeighbourList::build(const Packing& p) {
       }
     }
   }
-  std::sort(pairs_.begin(), pairs_.end(), [](const PairIndex& l, const PairIndex& r) {
-    return l.i != r.i ? l.i < r.i : l.j < r.j;
-  });
+  // Ordered by (i, j): a counting sort on i, then each i's few partners by j.
+  first_of_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < found; ++k)
+    ++first_of_[found_[k].i + 1];
+  for (std::size_t i = 0; i < n; ++i)
+    first_of_[i + 1] += first_of_[i];
+  pairs_.resize(found);
+  for (std::size_t k = 0; k < found; ++k)
+    pairs_[first_of_[found_[k].i]++] = found_[k];
+  for (std::size_t i = 0, begin = 0; i < n; begin = first_of_[i++]) {
+    // After the placement first_of_[i] is where i's partners end.
+    const auto from = pairs_.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto to = pairs_.begin() + static_cast<std::ptrdiff_t>(first_of_[i]);
+    for (auto a = from + (from != to); a < to; ++a)
+      for (auto b = a; b > from && (b - 1)->j > b->j; --b)
+        std::iter_swap(b - 1, b);
+  }
 
   reduced_at_build_.resize(2 * n);
   for (std::size_t k = 0; k < 2 * n; ++k)

@@ -50,8 +50,9 @@ private:
   bool stale_ = false; // the skin changed since the last build
   std::uint64_t build_id_ = 0;
   // Scratch kept between builds so that rebuilding allocates nothing.
-  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, first_of_;
   std::vector<double> wrapped_;
+  std::vector<PairIndex> found_; // in the order the cells were swept
 };
 
 // Every pair closer than r_i + r_j + skin by the O(N^2) sweep: the reference the
