@@ -86,7 +86,10 @@ struct Outcome {
 // "timeout -s TERM 2" to interrupt a command).
 inline Outcome run_bijam(const std::string& args, const fs::path& cwd, const fs::path& capture,
                          const std::string& env = "", const std::string& timeout = "timeout 120") {
-  const fs::path out = capture / "stdout", err = capture / "stderr";
+  // Named for cwd (a TempDir, unique to this test process): `capture` may be a
+  // folder that tests running beside this one write into too.
+  const std::string tag = cwd.filename().string();
+  const fs::path out = capture / (tag + ".stdout"), err = capture / (tag + ".stderr");
   const std::string cmd = "cd '" + cwd.string() + "' && " + timeout + " " +
                           (env.empty() ? "" : "env " + env + " ") + "'" BIJAM_EXECUTABLE "' " +
                           args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
@@ -95,6 +98,9 @@ inline Outcome run_bijam(const std::string& args, const fs::path& cwd, const fs:
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   o.out = slurp(out);
   o.err = slurp(err);
+  std::error_code ec;
+  fs::remove(out, ec);
+  fs::remove(err, ec);
   return o;
 }
 
