@@ -101,8 +101,11 @@ def main():
     ap.add_argument("--mixtures", default="all")
     ap.add_argument("--tsv")
     ap.add_argument("--compare")
-    ap.add_argument("extra", nargs="*")
-    a = ap.parse_args()
+    # The run options after "--" are passed on; argparse refuses them as positionals.
+    argv = sys.argv[1:]
+    extra = argv[argv.index("--") + 1:] if "--" in argv else []
+    a = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
+    a.extra = extra
     mixtures = list(MIXTURES) if a.mixtures == "all" else a.mixtures.split(",")
     rows = []
     print(f"{'mixture':10} {'seed':>4} {'tr':>2} {'phi_J1':>10} {'phi_J2':>10} {'evals':>8} "
