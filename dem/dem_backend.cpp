@@ -185,10 +185,13 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
     // checks (a rebuild every 5 steps at delta 0.15, a third of a whole run's
     // time); a wider skin only adds pairs out of contact, which add exact zeros,
     // so the run is the same to the bit. Capped so the grid still fits the box.
+    // Four skins, not more: stage I took 1.3 / 1.9 s (delta 0.15 X_S 0.1 / delta
+    // 0.1 X_S 0.5, N 1000) against 1.5-1.6 / 3.5 s with eight, whose extra pairs
+    // cost more in the force loop than the builds they save; two took 3.1 / 2.9 s.
     double r_max = 0.0;
     for (double r : sys.packing().radius)
       r_max = std::max(r_max, r);
-    sys.set_skin(std::max(skin, std::min({8.0 * skin, r_max, 0.45 * l0 - 2.0 * r_max})));
+    sys.set_skin(std::max(skin, std::min({4.0 * skin, r_max, 0.45 * l0 - 2.0 * r_max})));
     CosineRamp ramp = ramp_at_peak_rate(l_init, l0, l0, settings.compaction_rate / tc, 0.0);
     const double t_begin = sys.time();
     const std::size_t steps = ramp_steps(ramp);
