@@ -20,7 +20,11 @@ namespace bijam {
 // whole map. Where the count is decided by a few small disks either way (n_S1 at
 // n_S*), the same physics gives a seed's count by chance on each side, and
 // EverySeed fails there more often the more seeds are run; SignTest asks whether
-// the two sides find second transitions equally often.
+// the two sides find second transitions equally often. SignTest is the default:
+// EverySeed failed FIRE against FIRE itself at a step of 0.004 instead of 0.005 (the
+// same minimisation, same disks, seeds 5-8) at 5 of the 42 crosscheck points, the
+// rate at which it failed overdamped DEM against FIRE (README, "DEM against
+// minimisation").
 enum class CountRule { EverySeed, SignTest };
 inline constexpr NameTable<CountRule, 2> count_rule_names{
     {{{CountRule::EverySeed, "every-seed"}, {CountRule::SignTest, "sign-test"}}}};
@@ -36,7 +40,7 @@ struct EquivalenceOptions {
   // degree of freedom per point.
   bool pooled_errors = true;
   double required_fraction = 0.9; // of the points, for the overall verdict
-  CountRule count_rule = CountRule::EverySeed;
+  CountRule count_rule = CountRule::SignTest;
   double count_alpha = 0.05; // SignTest: a split whose p-value is below this differs
   // n_S* of the second-transition rule the files were analysed with: a count
   // mismatch where n_S1 lies within ns_margin of it is named borderline.

@@ -54,7 +54,9 @@ TEST_CASE("equivalence: agreement within the tolerance or the errors, counts per
     }
   }
   const CrosscheckSide f = side("fire", fire), d = side("dem", dem), p = side("paper", paper);
-  const Equivalence e = equivalence(f, d, &p);
+  EquivalenceOptions every_seed;
+  every_seed.count_rule = CountRule::EverySeed;
+  const Equivalence e = equivalence(f, d, &p, every_seed);
   REQUIRE(e.points.size() == 10);
   CHECK(e.overdamped.points == 10);
   CHECK(e.overdamped.counts_agree == 9);
@@ -74,6 +76,11 @@ TEST_CASE("equivalence: agreement within the tolerance or the errors, counts per
   CHECK(e.paper.j1_agree == 0);
   CHECK(e.paper.mean_j1 == Approx(0.004));
   CHECK_FALSE(e.paper.passes);
+
+  // By default one differing seed of two is no evidence either way (sign test).
+  const Equivalence by_default = equivalence(f, d, &p);
+  CHECK(by_default.overdamped.counts_agree == 10);
+  CHECK(by_default.overdamped.counts_agree_every_seed == 9);
 
   // A wider tolerance accepts the paper regime's offset.
   EquivalenceOptions loose;
@@ -107,14 +114,16 @@ TEST_CASE("equivalence: a count mismatch with n_S1 near n_S* is named borderline
   };
   const CrosscheckSide f = side("fire", {with_ns1(run(0.2, 0.1, 1, 1, 0.88), 0.65)});
   const CrosscheckSide d = side("dem", {with_ns1(run(0.2, 0.1, 1, 2, 0.881, 0.9), 0.55)});
-  const RegimeVerdict near = equivalence(f, d, nullptr).points[0].overdamped_verdict;
+  EquivalenceOptions every_seed;
+  every_seed.count_rule = CountRule::EverySeed;
+  const RegimeVerdict near = equivalence(f, d, nullptr, every_seed).points[0].overdamped_verdict;
   CHECK_FALSE(near.counts_agree);
   CHECK_THAT(near.verdict, Catch::Contains("n_S1 DEM 0.55, FIRE 0.65") &&
                                Catch::Contains("borderline second transition"));
   // Far from n_S* (0.2 and 0.9), the cause is not the threshold's edge.
   const CrosscheckSide f2 = side("fire", {with_ns1(run(0.2, 0.1, 1, 1, 0.88), 0.9)});
   const CrosscheckSide d2 = side("dem", {with_ns1(run(0.2, 0.1, 1, 2, 0.881, 0.9), 0.2)});
-  const RegimeVerdict far = equivalence(f2, d2, nullptr).points[0].overdamped_verdict;
+  const RegimeVerdict far = equivalence(f2, d2, nullptr, every_seed).points[0].overdamped_verdict;
   CHECK_THAT(far.verdict, Catch::Contains("n_S1 DEM 0.20, FIRE 0.90"));
   CHECK_THAT(far.verdict, !Catch::Contains("borderline second transition"));
 }
@@ -208,7 +217,9 @@ TEST_CASE("equivalence: counts by every seed or by the sign test, at the point a
   sign.count_rule = CountRule::SignTest;
 
   const auto [f1, d1] = grid(3, 0, false);
-  const Equivalence strict = equivalence(f1, d1, nullptr);
+  EquivalenceOptions every_seed;
+  every_seed.count_rule = CountRule::EverySeed;
+  const Equivalence strict = equivalence(f1, d1, nullptr, every_seed);
   CHECK(strict.overdamped.counts_agree == 17);
   CHECK(strict.overdamped.counts_agree_every_seed == 17);
   CHECK(strict.overdamped.counts_agree_sign_test == 20);

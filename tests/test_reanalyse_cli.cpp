@@ -85,6 +85,17 @@ TEST_CASE("equivalence of a FIRE and an overdamped DEM run of the same disks",
   const Outcome refused = run_bijam("equivalence f.h5 d.h5 -o mine", dir.path, cap.path);
   CHECK(refused.status == 2);
   CHECK(slurp(dir.path / "mine" / "notes.txt") == "mine");
+  // The count rule by name; a wrong one is refused before anything is read or written.
+  const Outcome every =
+      run_bijam("equivalence f.h5 d.h5 -o report --count-rule every-seed", dir.path, cap.path);
+  REQUIRE(every.status == 0);
+  CHECK_THAT(every.out, Catch::Contains("(every-seed;"));
+  CHECK_THAT(slurp(dir.path / "report" / "report.md"), Catch::Contains("--count-rule every-seed"));
+  const Outcome bad =
+      run_bijam("equivalence f.h5 d.h5 -o other --count-rule majority", dir.path, cap.path);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("unknown --count-rule 'majority': allowed are every-seed"));
+  CHECK(!fs::exists(dir.path / "other"));
 }
 
 TEST_CASE("reanalyse a convergence file: every run re-located, the fits and verdicts made again",
