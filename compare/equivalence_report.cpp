@@ -82,7 +82,7 @@ std::string regime_lines(const char* name, const RegimeSummary& s, const Equival
       "errors) at {}; both at {}. Mean DEM - FIRE of phi_J1 {:+.4f}; {} point(s) differ by more "
       "than {} standard errors.",
       name, percent(s.counts_agree, s.points),
-      sign ? "no significant excess of one side's second transitions" : "every seed the same",
+      sign ? "by the sign test" : "every seed the same",
       o.phi_tolerance, o.sigmas, percent(s.j1_agree, s.points), percent(s.both_agree, s.points),
       s.mean_j1, s.significant_j1, o.sigmas);
   out += fmt::format(
