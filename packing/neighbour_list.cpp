@@ -89,12 +89,13 @@ void NeighbourList::build(const Packing& p) {
     if (found_.size() < found + candidates)
       found_.resize(2 * (found + candidates));
   };
-  auto consider = [&](std::uint32_t i, std::uint32_t j) {
+  // Within one group each pair is met from both ends: it is kept from its lower label.
+  auto consider = [&](std::uint32_t i, std::uint32_t j, bool same) {
     double dx = minimum_image(p.pos[2 * i] - p.pos[2 * j], box, inv_box);
     double dy = minimum_image(p.pos[2 * i + 1] - p.pos[2 * j + 1], box, inv_box);
     const double range = p.radius[i] + p.radius[j] + skin_;
     found_[found] = {i, j};
-    found += dx * dx + dy * dy < range * range ? 1 : 0;
+    found += dx * dx + dy * dy < range * range && (!same || j > i) ? 1 : 0;
   };
 
   for (std::size_t b = 0; b < groups.size(); ++b) {
@@ -112,35 +113,39 @@ void NeighbourList::build(const Packing& p) {
         if (ga.cells == 0) {
           room(ga.members.size());
           for (std::uint32_t j : ga.members)
-            if (!same || j > i)
-              consider(i, j);
+            consider(i, j, same);
           continue;
         }
         const double per_cell = ga.cells * inv_box;
         const int cx = std::min(static_cast<int>(wrapped_[2 * i] * per_cell), ga.cells - 1);
         const int cy = std::min(static_cast<int>(wrapped_[2 * i + 1] * per_cell), ga.cells - 1);
-        std::size_t candidates = 0;
-        for (int oy = -1; oy <= 1; ++oy)
-          for (int ox = -1; ox <= 1; ++ox) {
-            const std::size_t c =
-                grid_offset[a] +
-                static_cast<std::size_t>(((cy + oy + ga.cells) % ga.cells) * ga.cells +
-                                         (cx + ox + ga.cells) % ga.cells);
-            candidates += cell_start_[c + 1] - cell_start_[c];
-          }
-        room(candidates);
+        // The three cells of a row are adjacent in cell_members_ unless the row wraps:
+        // one stretch a row (two at the edge), not nine short loops whose exits a
+        // branch predictor misses.
+        std::array<std::pair<std::uint32_t, std::uint32_t>, 6> stretch;
+        std::size_t stretches = 0, candidates = 0;
+        auto add = [&](int y, int x_from, int x_to) {
+          const std::size_t row = grid_offset[a] + static_cast<std::size_t>(y * ga.cells);
+          stretch[stretches++] = {cell_start_[row + static_cast<std::size_t>(x_from)],
+                                  cell_start_[row + static_cast<std::size_t>(x_to) + 1]};
+          candidates += stretch[stretches - 1].second - stretch[stretches - 1].first;
+        };
         for (int oy = -1; oy <= 1; ++oy) {
           const int y = (cy + oy + ga.cells) % ga.cells;
-          for (int ox = -1; ox <= 1; ++ox) {
-            const int x = (cx + ox + ga.cells) % ga.cells;
-            const std::size_t c = grid_offset[a] + static_cast<std::size_t>(y * ga.cells + x);
-            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-              const std::uint32_t j = cell_members_[member_base + k];
-              if (!same || j > i)
-                consider(i, j);
-            }
+          if (cx == 0) {
+            add(y, 0, 1);
+            add(y, ga.cells - 1, ga.cells - 1);
+          } else if (cx == ga.cells - 1) {
+            add(y, cx - 1, cx);
+            add(y, 0, 0);
+          } else {
+            add(y, cx - 1, cx + 1);
           }
         }
+        room(candidates);
+        for (std::size_t r = 0; r < stretches; ++r)
+          for (std::uint32_t k = stretch[r].first; k < stretch[r].second; ++k)
+            consider(i, cell_members_[member_base + k], same);
       }
     }
   }
