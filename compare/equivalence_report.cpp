@@ -81,8 +81,7 @@ std::string regime_lines(const char* name, const RegimeSummary& s, const Equival
       "- **{}**: transition counts agree at {} ({}); phi_J1 agrees (within {} or {} standard "
       "errors) at {}; both at {}. Mean DEM - FIRE of phi_J1 {:+.4f}; {} point(s) differ by more "
       "than {} standard errors.",
-      name, percent(s.counts_agree, s.points),
-      sign ? "by the sign test" : "every seed the same",
+      name, percent(s.counts_agree, s.points), sign ? "by the sign test" : "every seed the same",
       o.phi_tolerance, o.sigmas, percent(s.j1_agree, s.points), percent(s.both_agree, s.points),
       s.mean_j1, s.significant_j1, o.sigmas);
   out += fmt::format(
