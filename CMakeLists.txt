@@ -11,6 +11,11 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt never sees a negative argument here; without errno it inlines to one instruction.
 add_compile_options(-fno-math-errno)
+# Nothing here reads the floating-point exception flags, so operations may be
+# evaluated where their result is then discarded: that is what lets the pair loop's
+# "touching ? ... : 0" selects become SIMD without AVX-512's masks (SSE2, AVX2). It
+# changes no value (no reassociation, no contraction, same rounding).
+add_compile_options(-fno-trapping-math)
 # The default build is portable and bit-reproducible: the compiler's default
 # instruction set (x86-64) and no fused multiply-adds, so the same seed gives the
 # same numbers on any x86-64 machine. -DBIJAM_ARCH=native uses this machine's
@@ -33,15 +38,26 @@ if(NOT BIJAM_FP_CONTRACT)
   list(APPEND bijam_arch_flags -ffp-contract=off)
 endif()
 add_compile_options(${bijam_arch_flags})
+# The default build also carries an AVX2 copy of the pair loop's first pass, picked at
+# run time where the CPU has it (GCC target_clones): the loop is bound by its square
+# roots and division, which AVX2 does four at a time instead of two. Without
+# contraction every lane rounds as the scalar code does, so the numbers stay the
+# same to the bit (tests/reproducible_build checks an AVX2 build against this one).
+option(BIJAM_AVX2_CLONES "default build: an AVX2 copy of the pair loop, chosen at run time" ON)
+if(BIJAM_AVX2_CLONES AND NOT BIJAM_ARCH AND NOT BIJAM_FP_CONTRACT
+   AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_definitions(BIJAM_AVX2_CLONES=1)
+  set(BIJAM_DISPATCH_TEXT "; pair loop also as an AVX2 clone, chosen at run time")
+endif()
 # What every output file records of how this binary was built.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" bijam_build_type)
 list(JOIN bijam_arch_flags " " bijam_arch_flags_text)
-string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bijam_build_type}} -Wall -Wextra -Wpedantic -fno-math-errno ${bijam_arch_flags_text}" BIJAM_BUILD_FLAGS)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bijam_build_type}} -Wall -Wextra -Wpedantic -fno-math-errno -fno-trapping-math ${bijam_arch_flags_text}" BIJAM_BUILD_FLAGS)
 set(BIJAM_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 if(BIJAM_ARCH)
   set(BIJAM_ARCH_TEXT "${BIJAM_ARCH}")
 else()
-  set(BIJAM_ARCH_TEXT "compiler default")
+  set(BIJAM_ARCH_TEXT "compiler default${BIJAM_DISPATCH_TEXT}")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

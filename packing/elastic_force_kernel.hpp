@@ -40,17 +40,23 @@ struct Undamped {
 
 namespace detail {
 
+#ifdef BIJAM_AVX2_CLONES
+#define BIJAM_PAIR_LOOP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define BIJAM_PAIR_LOOP_CLONES
+#endif
+
 // The first pass of pair_forces_into. Its arguments are distinct arrays; saying
 // so (GCC's __restrict, honoured on parameters) is what lets the compiler use
 // gathers here, which it will not while the outputs might alias the inputs.
 // v (velocities, read only when damped) sits among them for the same reason.
 template <class Law, class Damping = Undamped>
-void pair_terms(std::size_t m, const PairIndex* __restrict pr, const double* __restrict x,
-                const double* __restrict rs, const double* __restrict rf,
-                const double* __restrict pc, double box, const Law& law, double* __restrict fx,
-                double* __restrict fy, double* __restrict en, double* __restrict vi,
-                double* __restrict ov, const double* __restrict v = nullptr,
-                const Damping& damping = {}) {
+BIJAM_PAIR_LOOP_CLONES void
+pair_terms(std::size_t m, const PairIndex* __restrict pr, const double* __restrict x,
+           const double* __restrict rs, const double* __restrict rf, const double* __restrict pc,
+           double box, const Law& law, double* __restrict fx, double* __restrict fy,
+           double* __restrict en, double* __restrict vi, double* __restrict ov,
+           const double* __restrict v = nullptr, const Damping& damping = {}) {
   const double inv_box = 1.0 / box;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t i = pr[k].i, j = pr[k].j;

@@ -29,11 +29,13 @@ struct Packing {
 
 double box_for_phi(double disk_area, double phi);
 
-// Rounds by truncation (cvttsd2si) rather than nearbyint, which without SSE4.1
-// is a library call and was a tenth of the force loop's time.
+// Rounds by truncation rather than nearbyint, which without SSE4.1 is a library
+// call and was a tenth of the force loop's time. Truncating to 32 bits (cvttpd2dq)
+// lets SSE2 and AVX2 do it for two or four pairs at once; packed 64-bit conversions
+// need AVX-512. Exact while |d| < 2^31 boxes, which no separation comes near.
 inline double minimum_image(double d, double box, double inv_box) {
   const double s = d * inv_box;
-  return d - box * static_cast<double>(static_cast<std::int64_t>(s + (s >= 0.0 ? 0.5 : -0.5)));
+  return d - box * static_cast<double>(static_cast<std::int32_t>(s + (s >= 0.0 ? 0.5 : -0.5)));
 }
 
 // Disks of each species laid out in a box of packing fraction phi, without positions.
