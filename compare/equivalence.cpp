@@ -29,7 +29,6 @@ std::string count_text(const CrosscheckCell& c) {
 struct Pooled {
   double sd = std::numeric_limits<double>::quiet_NaN();
   std::size_t dof = 0;
-  std::size_t unshared = 0; // carried along: runs left out for lack of a partner seed
 };
 
 Pooled pooled_scatter(const std::vector<CrosscheckPoint>& points) {
@@ -55,7 +54,8 @@ bool within(double value, double error, const EquivalenceOptions& o) {
 // Over the paired seeds of every point: how many differ each way, and whether that
 // split shows one side finding more second transitions than the other.
 struct MapSplit {
-  std::size_t a_more = 0, b_more = 0;
+  std::size_t paired_seeds = 0, a_more = 0, b_more = 0;
+  double p = 1.0;
   bool biased = false;
 };
 
@@ -63,20 +63,27 @@ MapSplit map_split(const std::vector<CrosscheckPoint>& points, const Equivalence
   MapSplit m;
   for (const CrosscheckPoint& p : points)
     if (p.paired) {
+      m.paired_seeds += p.a.runs;
       m.a_more += p.a_more;
       m.b_more += p.b_more;
     }
-  m.biased = sign_test_p(m.a_more, m.b_more) < o.count_alpha;
+  m.p = sign_test_p(m.a_more, m.b_more);
+  m.biased = m.p < o.count_alpha;
   return m;
 }
+
+// What a regime's verdicts were judged with, over all its points.
+struct RegimeContext {
+  Pooled pooled;
+  MapSplit split;
+  std::size_t unshared = 0; // runs left out for lack of a partner seed
+};
 
 RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o, const Pooled& pooled,
                     const MapSplit& map) {
   RegimeVerdict v;
   v.present = true;
   v.counts_agree_every_seed = p.count_mismatch == 0;
-  v.dem_more = p.a_more;
-  v.fire_more = p.b_more;
   v.count_p = sign_test_p(p.a_more, p.b_more);
   // Unpaired sides have no seed to test: their majorities are compared instead. Once
   // the map shows one side finding more second transitions, a differing seed anywhere
@@ -151,8 +158,15 @@ RegimeVerdict judge(const CrosscheckPoint& p, const EquivalenceOptions& o, const
 }
 
 RegimeSummary summarise(const std::vector<EquivalencePoint>& points, bool paper,
-                        const EquivalenceOptions& o) {
+                        const EquivalenceOptions& o, const RegimeContext& context) {
   RegimeSummary s;
+  s.pooled_sd = context.pooled.sd;
+  s.pooled_dof = context.pooled.dof;
+  s.unshared = context.unshared;
+  s.paired_seeds = context.split.paired_seeds;
+  s.dem_more = context.split.a_more;
+  s.fire_more = context.split.b_more;
+  s.count_p = context.split.p;
   std::size_t with_j1 = 0;
   for (const EquivalencePoint& p : points) {
     const auto& cp = paper ? p.paper : p.overdamped;
@@ -163,11 +177,6 @@ RegimeSummary summarise(const std::vector<EquivalencePoint>& points, bool paper,
     s.counts_agree += v.counts_agree;
     s.counts_agree_every_seed += v.counts_agree_every_seed;
     s.counts_agree_sign_test += v.counts_agree_sign_test;
-    if (cp->paired) {
-      s.paired_seeds += cp->a.runs;
-      s.dem_more += v.dem_more;
-      s.fire_more += v.fire_more;
-    }
     s.j1_agree += v.j1_agree;
     s.both_agree += v.counts_agree && v.j1_agree;
     s.j1_agree_own_error += v.j1_agree_own_error;
@@ -180,7 +189,6 @@ RegimeSummary summarise(const std::vector<EquivalencePoint>& points, bool paper,
   }
   if (with_j1)
     s.mean_j1 /= static_cast<double>(with_j1);
-  s.count_p = sign_test_p(s.dem_more, s.fire_more);
   const auto need = o.required_fraction * static_cast<double>(s.points);
   s.passes = s.points > 0 && static_cast<double>(s.counts_agree) >= need &&
              static_cast<double>(s.j1_agree) >= need &&
@@ -200,34 +208,26 @@ Equivalence equivalence(const CrosscheckSide& fire, const CrosscheckSide& overda
   auto add = [&](const CrosscheckSide& dem, std::optional<CrosscheckPoint> EquivalencePoint::*slot,
                  RegimeVerdict EquivalencePoint::*verdict) {
     const Crosscheck c = crosscheck(dem, fire);
-    const std::vector<CrosscheckPoint>& points = c.points;
-    Pooled pooled = pooled_scatter(points);
-    pooled.unshared = c.unshared;
-    const MapSplit split = map_split(points, options);
-    for (const CrosscheckPoint& p : points) {
+    const RegimeContext context{pooled_scatter(c.points), map_split(c.points, options), c.unshared};
+    for (const CrosscheckPoint& p : c.points) {
       EquivalencePoint& q = by_key[key_of(p)];
       q.delta = p.delta;
       q.xs_requested = p.xs_requested;
       q.n = p.n;
       q.*slot = p;
-      q.*verdict = judge(p, options, pooled, split);
+      q.*verdict = judge(p, options, context.pooled, context.split);
     }
-    return pooled;
+    return context;
   };
-  const Pooled od =
+  const RegimeContext od =
       add(overdamped, &EquivalencePoint::overdamped, &EquivalencePoint::overdamped_verdict);
-  const Pooled pp =
-      paper ? add(*paper, &EquivalencePoint::paper, &EquivalencePoint::paper_verdict) : Pooled{};
+  const RegimeContext pp =
+      paper ? add(*paper, &EquivalencePoint::paper, &EquivalencePoint::paper_verdict)
+            : RegimeContext{};
   for (auto& [k, p] : by_key)
     e.points.push_back(std::move(p));
-  e.overdamped = summarise(e.points, false, options);
-  e.overdamped.pooled_sd = od.sd;
-  e.overdamped.pooled_dof = od.dof;
-  e.overdamped.unshared = od.unshared;
-  e.paper = summarise(e.points, true, options);
-  e.paper.pooled_sd = pp.sd;
-  e.paper.pooled_dof = pp.dof;
-  e.paper.unshared = pp.unshared;
+  e.overdamped = summarise(e.points, false, options, od);
+  e.paper = summarise(e.points, true, options, pp);
   return e;
 }
 

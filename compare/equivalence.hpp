@@ -54,12 +54,11 @@ struct RegimeVerdict {
   bool counts_agree = false; // by options.count_rule
   bool counts_agree_every_seed = false;
   bool counts_agree_sign_test = false;
-  std::size_t dem_more = 0, fire_more = 0; // paired seeds where that side finds more transitions
-  double count_p = 1.0;                    // the sign test's p-value of that split
-  bool j1_agree = false;                   // phi_J1 within the tolerance or the sigmas
-  bool j1_agree_own_error = false;         // the same with the point's own standard error
-  double j1_error = 0.0;                   // the standard error the verdict used
-  std::string verdict;                     // "agree", or what differs and its likely cause
+  double count_p = 1.0;            // the sign test's p-value of that split
+  bool j1_agree = false;           // phi_J1 within the tolerance or the sigmas
+  bool j1_agree_own_error = false; // the same with the point's own standard error
+  double j1_error = 0.0;           // the standard error the verdict used
+  std::string verdict;             // "agree", or what differs and its likely cause
 };
 
 struct EquivalencePoint {
