@@ -261,8 +261,10 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
                 "(--count-rule sign-test) unless the seeds whose counts differ are "
                 "significantly more often one side's extra second transition than the "
                 "other's: exact two-sided sign test at {:g}, at the point and over all paired "
-                "seeds of the map (with few seeds a point's test can only reject a one-sided "
-                "split of at least 6 of 6 seeds: the map-wide test carries the power)",
+                "seeds of the map (a point's own test rejects only when at least six of its "
+                "seeds differ, nearly all of them one way: with a few seeds the map-wide test "
+                "carries "
+                "the power)",
                 o.count_alpha)
           : std::string("(--count-rule every-seed) when every seed finds the same number of "
                         "transitions in both files; where n_S1 sits at n_S* a seed's count is "
