@@ -162,9 +162,7 @@ void NeighbourList::build(const Packing& p) {
     // After the placement first_of_[i] is where i's partners end.
     const auto from = pairs_.begin() + static_cast<std::ptrdiff_t>(begin);
     const auto to = pairs_.begin() + static_cast<std::ptrdiff_t>(first_of_[i]);
-    for (auto a = from + (from != to); a < to; ++a)
-      for (auto b = a; b > from && (b - 1)->j > b->j; --b)
-        std::iter_swap(b - 1, b);
+    std::sort(from, to, [](const PairIndex& l, const PairIndex& r) { return l.j < r.j; });
   }
 
   reduced_at_build_.resize(2 * n);
