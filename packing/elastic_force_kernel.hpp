@@ -19,12 +19,16 @@ struct ForceSummary {
 
 // Per-pair results of the first pass of pair_forces_into, kept between calls so
 // that a minimisation allocates only once, and the per-pair constants (r_i + r_j,
-// R*, the damping's pair constant) of the list they were computed for: loaded
-// contiguously, they spare the loop two gathers and a division per pair.
+// R*, the damping's pair constant) of the pairs they were computed for: loaded
+// contiguously, they spare the loop two gathers and a division per pair. The
+// constants are computed once per Verlet list build and copied out for each set
+// of near pairs.
 struct PairScratch {
   std::vector<double> fx, fy, energy, virial, overlap;
-  std::vector<double> rsum, reff, pair_constant;
-  std::uint64_t list_build_id = 0; // NeighbourList::build_id of the constants
+  std::vector<double> rsum, reff, pair_constant; // per near pair
+  std::uint64_t list_build_id = 0;               // NeighbourList::build_id of the near pairs
+  std::vector<double> verlet_rsum, verlet_reff, verlet_pair_constant; // per Verlet pair
+  std::uint64_t verlet_build_id = 0; // NeighbourList::verlet_build_id of those
 };
 
 // What the minimisers see: the elastic force alone. A damped force loop (DEM)
@@ -101,17 +105,32 @@ void pair_constants(const Packing& p, const NeighbourList& list, const Damping& 
   const std::vector<PairIndex>& pairs = list.pairs();
   if (scratch.list_build_id == list.build_id() && scratch.rsum.size() == pairs.size())
     return;
+  const std::vector<PairIndex>& verlet = list.verlet_pairs();
+  const std::size_t all = verlet.size();
+  if (scratch.verlet_build_id != list.verlet_build_id() || scratch.verlet_rsum.size() != all) {
+    scratch.verlet_rsum.resize(all);
+    scratch.verlet_reff.resize(all);
+    scratch.verlet_pair_constant.resize(Damping::damped ? all : 0);
+    const double* r = p.radius.data();
+    for (std::size_t k = 0; k < all; ++k) {
+      const double ri = r[verlet[k].i], rj = r[verlet[k].j];
+      scratch.verlet_rsum[k] = ri + rj;
+      scratch.verlet_reff[k] = ri * rj / (ri + rj);
+      if constexpr (Damping::damped)
+        scratch.verlet_pair_constant[k] = damping.pair_constant(ri, rj);
+    }
+    scratch.verlet_build_id = list.verlet_build_id();
+  }
   const std::size_t m = pairs.size();
+  const std::uint32_t* source = list.near_source().data();
   scratch.rsum.resize(m);
   scratch.reff.resize(m);
   scratch.pair_constant.resize(Damping::damped ? m : 0);
-  const double* r = p.radius.data();
   for (std::size_t k = 0; k < m; ++k) {
-    const double ri = r[pairs[k].i], rj = r[pairs[k].j];
-    scratch.rsum[k] = ri + rj;
-    scratch.reff[k] = ri * rj / (ri + rj);
+    scratch.rsum[k] = scratch.verlet_rsum[source[k]];
+    scratch.reff[k] = scratch.verlet_reff[source[k]];
     if constexpr (Damping::damped)
-      scratch.pair_constant[k] = damping.pair_constant(ri, rj);
+      scratch.pair_constant[k] = scratch.verlet_pair_constant[source[k]];
   }
   scratch.list_build_id = list.build_id();
 }

@@ -10,12 +10,49 @@
 
 namespace bijam {
 
-NeighbourList::NeighbourList(double skin) : skin_(skin) {
+NeighbourList::NeighbourList(double skin, double near_fraction)
+    : skin_(skin), near_fraction_(near_fraction) {
   if (!(skin > 0.0))
     throw InputError(fmt::format("neighbour skin = {} must be positive", skin));
+  if (!(near_fraction > 0.0 && near_fraction <= 1.0))
+    throw InputError(
+        fmt::format("near-pair fraction of the skin = {} must be in (0, 1]", near_fraction));
 }
 
 namespace {
+
+std::uint64_t next_list_id() {
+  static std::atomic<std::uint64_t> last_id{0};
+  return ++last_id;
+}
+
+// Whether some disk may have moved far enough since the reference positions
+// (reduced: positions / box) that a pair then at least a + range apart (a = r_i +
+// r_j <= max_pair_range) is now closer than a. After rescaling by s and moves of
+// at most m (in box units) it is at least s (a + range) - 2 L m apart.
+bool moved_too_far(const Packing& p, const std::vector<double>& reduced_ref, double box_ref,
+                   double range, double max_pair_range) {
+  const double s = p.box / box_ref;
+  const double margin = s * range + std::min(0.0, (s - 1.0) * max_pair_range);
+  if (margin <= 0.0)
+    return true;
+  const double inv_box = 1.0 / p.box;
+  const double limit = margin / (2.0 * p.box); // on m, in reduced units
+  const double limit2 = limit * limit;
+  const std::size_t n = p.size();
+  // Counting the disks that moved too far, rather than stopping at the first,
+  // leaves a loop without exits that the compiler vectorises: the common answer
+  // is "no", which has to look at every disk anyway.
+  const double* x = p.pos.data();
+  const double* x0 = reduced_ref.data();
+  std::size_t too_far = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
+    const double dv = minimum_image(x[2 * i + 1] * inv_box - x0[2 * i + 1], 1.0, 1.0);
+    too_far += du * du + dv * dv > limit2 ? 1 : 0;
+  }
+  return too_far > 0;
+}
 
 struct SpeciesGroup {
   std::vector<std::uint32_t> members;
@@ -173,8 +210,38 @@ void NeighbourList::build(const Packing& p) {
   size_at_build_ = n;
   ++builds_;
   stale_ = false;
-  static std::atomic<std::uint64_t> last_build_id{0};
-  build_id_ = ++last_build_id;
+  build_id_ = next_list_id();
+  refresh_near(p);
+}
+
+void NeighbourList::refresh_near(const Packing& p) {
+  const std::size_t m = pairs_.size();
+  near_.resize(m);
+  near_source_.resize(m);
+  const double box = p.box;
+  const double inv_box = 1.0 / box;
+  const double reach = near_reach();
+  const double* x = p.pos.data();
+  const double* r = p.radius.data();
+  // Branch-free, as in build: whether a pair is near is a coin flip.
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t i = pairs_[k].i, j = pairs_[k].j;
+    const double dx = minimum_image(x[2 * i] - x[2 * j], box, inv_box);
+    const double dy = minimum_image(x[2 * i + 1] - x[2 * j + 1], box, inv_box);
+    const double range = r[i] + r[j] + reach;
+    near_[kept] = pairs_[k];
+    near_source_[kept] = static_cast<std::uint32_t>(k);
+    kept += dx * dx + dy * dy < range * range ? 1 : 0;
+  }
+  near_.resize(kept);
+  near_source_.resize(kept);
+  reduced_at_near_.resize(2 * p.size());
+  for (std::size_t k = 0; k < 2 * p.size(); ++k)
+    reduced_at_near_[k] = x[k] * inv_box;
+  box_at_near_ = box;
+  ++near_refreshes_;
+  near_id_ = next_list_id();
 }
 
 void NeighbourList::set_skin(double skin) {
@@ -182,38 +249,30 @@ void NeighbourList::set_skin(double skin) {
   stale_ = true;
 }
 
-bool NeighbourList::needs_rebuild(const Packing& p) const {
+bool NeighbourList::needs_rebuild(const Packing& p, double reserve) const {
   if (builds_ == 0 || stale_ || p.size() != size_at_build_)
     return true;
-  // A pair outside the list was at least a + skin apart at the build (a = r_i + r_j).
-  // After rescaling by s and moves of at most m (in box units) it is at least
-  // s (a + skin) - 2 L m apart, which must stay >= a for every a <= 2 r_max.
+  // Pairs outside the list were at least a + skin apart at the build; they must
+  // stay at least a + reserve apart.
   const double s = p.box / box_at_build_;
-  const double margin = s * skin_ + std::min(0.0, (s - 1.0) * max_pair_range_);
-  if (margin <= 0.0)
+  return moved_too_far(p, reduced_at_build_, box_at_build_, skin_ - reserve / s, max_pair_range_);
+}
+
+bool NeighbourList::near_pairs_stale(const Packing& p) const {
+  if (builds_ == 0 || stale_ || p.size() != size_at_build_)
     return true;
-  const double inv_box = 1.0 / p.box;
-  const double limit = margin / (2.0 * p.box); // on m, in reduced units
-  const double limit2 = limit * limit;
-  const std::size_t n = p.size();
-  // Counting the disks that moved too far, rather than stopping at the first,
-  // leaves a loop without exits that the compiler vectorises: the common answer
-  // is "no", which has to look at every disk anyway.
-  const double* x = p.pos.data();
-  const double* x0 = reduced_at_build_.data();
-  std::size_t too_far = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
-    const double dv = minimum_image(x[2 * i + 1] * inv_box - x0[2 * i + 1], 1.0, 1.0);
-    too_far += du * du + dv * dv > limit2 ? 1 : 0;
-  }
-  return too_far > 0;
+  return moved_too_far(p, reduced_at_near_, box_at_near_, near_reach(), max_pair_range_);
 }
 
 bool NeighbourList::update(const Packing& p) {
-  if (!needs_rebuild(p))
+  if (!near_pairs_stale(p))
     return false;
-  build(p);
+  // The near pairs are picked from the Verlet list, so every pair outside that
+  // list must be at least near_reach from contact now.
+  if (needs_rebuild(p, near_reach()))
+    build(p);
+  else
+    refresh_near(p);
   return true;
 }
 

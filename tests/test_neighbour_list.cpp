@@ -39,7 +39,8 @@ TEST_CASE("cell lists equal the brute-force pair sweep", "[packing][neighbours]"
       NeighbourList list(skin);
       list.build(p);
       INFO("delta = " << delta << " phi = " << phi);
-      CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, skin)));
+      CHECK(normalised(list.verlet_pairs()) == normalised(brute_force_pairs(p, skin)));
+      CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, list.near_reach())));
     }
   }
 }
@@ -49,7 +50,7 @@ TEST_CASE("small boxes fall back to a full sweep and stay exact", "[packing][nei
   Packing p = random_packing(c, 0.4, 3);
   NeighbourList list(0.05);
   list.build(p);
-  CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, 0.05)));
+  CHECK(normalised(list.verlet_pairs()) == normalised(brute_force_pairs(p, 0.05)));
 }
 
 TEST_CASE("the list stays valid under affine compression", "[packing][neighbours]") {
@@ -69,9 +70,10 @@ TEST_CASE("the list stays valid under affine compression", "[packing][neighbours
     }
     CHECK(list.builds() > 1);
     CHECK(list.builds() < 100);
+    CHECK(list.near_refreshes() > list.builds());
     // After a rebuild the list equals brute force with the skin.
     list.build(p);
-    CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, list.skin())));
+    CHECK(normalised(list.verlet_pairs()) == normalised(brute_force_pairs(p, list.skin())));
   }
 }
 
@@ -91,13 +93,20 @@ TEST_CASE("moves just under half the skin keep the list, just over rebuild it",
       under.pos[2 * i + 1] += 0.499 * skin * std::sin(a);
     }
     CHECK_FALSE(list.needs_rebuild(under));
+    // Moves that large outrun the near pairs, which are refreshed without a rebuild
+    // as long as the Verlet list still holds every pair within near_reach of contact.
+    CHECK(list.near_pairs_stale(under));
+    const std::size_t builds = list.builds();
+    list.update(under);
     CHECK(list_covers_contacts(list, under));
+    CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(under, list.near_reach())));
+    CHECK(list.builds() == builds + 1); // 0.499 skin is beyond (skin - near_reach) / 2
 
     Packing over = p;
     over.pos[0] += 0.501 * skin;
     CHECK(list.needs_rebuild(over));
     list.update(over);
-    CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(over, skin)));
+    CHECK(normalised(list.verlet_pairs()) == normalised(brute_force_pairs(over, skin)));
   }
 }
 
@@ -112,7 +121,80 @@ TEST_CASE("a new skin rebuilds the list at the next update, to the brute-force p
   CHECK(list.needs_rebuild(p));
   CHECK(list.update(p));
   CHECK(list.skin() == 4.0 * skin);
-  CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, 4.0 * skin)));
-  CHECK(list.pairs().size() > brute_force_pairs(p, skin).size());
+  CHECK(normalised(list.verlet_pairs()) == normalised(brute_force_pairs(p, 4.0 * skin)));
+  CHECK(list.verlet_pairs().size() > brute_force_pairs(p, skin).size());
   CHECK_FALSE(list.update(p));
+}
+
+TEST_CASE("near pairs: moves under half the near reach keep them, over it refresh them from the "
+          "Verlet list without a rebuild",
+          "[packing][neighbours]") {
+  for (double delta : {0.1, 0.5, 1.0}) {
+    const Composition c = composition_from_xs(delta, 0.5, 400);
+    const Packing p = random_packing(c, 0.8, 17);
+    NeighbourList list(default_skin(p), 0.2);
+    list.build(p);
+    const double reach = list.near_reach();
+    REQUIRE(reach == Approx(0.2 * list.skin()));
+    Rng rng(5);
+    Packing under = p;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double a = rng.uniform(0.0, 2.0 * M_PI);
+      under.pos[2 * i] += 0.499 * reach * std::cos(a);
+      under.pos[2 * i + 1] += 0.499 * reach * std::sin(a);
+    }
+    INFO("delta = " << delta);
+    CHECK_FALSE(list.near_pairs_stale(under));
+    CHECK_FALSE(list.update(under));
+    CHECK(list_covers_contacts(list, under));
+
+    Packing over = under;
+    over.pos[2] = p.pos[2] - 0.51 * reach;
+    over.pos[3] = p.pos[3];
+    CHECK(list.near_pairs_stale(over));
+    CHECK_FALSE(list.needs_rebuild(over, reach));
+    CHECK(list.update(over));
+    CHECK(list.builds() == 1);
+    CHECK(list.near_refreshes() == 2);
+    CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(over, reach)));
+  }
+}
+
+TEST_CASE("near pairs cover every contact along a random walk under compression",
+          "[packing][neighbours]") {
+  for (double fraction : {0.05, 0.3, 1.0}) {
+    const Composition c = composition_from_xs(0.3, 0.4, 500);
+    Packing p = random_packing(c, 0.75, 23);
+    NeighbourList list(default_skin(p), fraction);
+    list.build(p);
+    Rng rng(8);
+    const double step = 0.02 * default_skin(p);
+    for (int k = 0; k < 300; ++k) {
+      for (double& x : p.pos)
+        x += rng.uniform(-step, step);
+      p.set_phi(p.phi() * 1.0002);
+      list.update(p);
+      INFO("fraction = " << fraction << ", step " << k);
+      REQUIRE(list_covers_contacts(list, p));
+    }
+    // The near pairs are a subsequence of the Verlet list, in its order.
+    const auto& near = list.pairs();
+    const auto& source = list.near_source();
+    REQUIRE(near.size() == source.size());
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      CHECK(list.verlet_pairs()[source[k]].i == near[k].i);
+      CHECK(list.verlet_pairs()[source[k]].j == near[k].j);
+      if (k > 0)
+        CHECK(source[k] > source[k - 1]);
+    }
+    if (fraction < 1.0)
+      CHECK(list.near_refreshes() > list.builds());
+    else
+      CHECK(list.near_refreshes() == list.builds());
+  }
+}
+
+TEST_CASE("a near-pair fraction outside (0, 1] is refused", "[packing][neighbours]") {
+  CHECK_THROWS_WITH(NeighbourList(0.1, 0.0), Catch::Contains("must be in (0, 1]"));
+  CHECK_THROWS_WITH(NeighbourList(0.1, 1.5), Catch::Contains("must be in (0, 1]"));
 }
