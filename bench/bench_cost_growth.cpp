@@ -87,20 +87,24 @@ int main(int argc, char** argv) {
   std::size_t fire_evals = 0, fire_builds = 0, dem_builds = 0, pairs = 0;
   for (std::size_t r = 0; r < repeats; ++r) {
     // FIRE: a fixed number of iterations (the tolerance cannot be met in them).
-    Packing fire_packing = p;
-    EnergyLandscape landscape(fire_packing, law, skin);
-    MinimiserSettings fixed;
-    fixed.force_tolerance = 1e-300;
-    fixed.max_iterations = steps;
-    landscape.neighbours().build(fire_packing);
-    const std::size_t fire_builds0 = landscape.neighbours().builds();
-    const double f0 = cpu_seconds();
-    const MinimiserReport report = fire.minimise(landscape, fixed);
-    fire_cpu = std::min(fire_cpu, cpu_seconds() - f0);
-    fire_evals = report.force_evaluations;
-    // List rebuilds inside the timed steps: a packing that still relaxes fast
-    // rebuilds often, which is a cost of that state, not of N.
-    fire_builds = landscape.neighbours().builds() - fire_builds0;
+    // Its state is gone before the DEM's is made, as in a run of either backend,
+    // so the peak is that of the larger of the two, not of both at once.
+    {
+      Packing fire_packing = p;
+      EnergyLandscape landscape(fire_packing, law, skin);
+      MinimiserSettings fixed;
+      fixed.force_tolerance = 1e-300;
+      fixed.max_iterations = steps;
+      landscape.neighbours().build(fire_packing);
+      const std::size_t fire_builds0 = landscape.neighbours().builds();
+      const double f0 = cpu_seconds();
+      const MinimiserReport report = fire.minimise(landscape, fixed);
+      fire_cpu = std::min(fire_cpu, cpu_seconds() - f0);
+      fire_evals = report.force_evaluations;
+      // List rebuilds inside the timed steps: a packing that still relaxes fast
+      // rebuilds often, which is a cost of that state, not of N.
+      fire_builds = landscape.neighbours().builds() - fire_builds0;
+    }
 
     // DEM: steps at fixed box with the paper's damping and dt = t_c / 50.
     const DemTimescales ts = dem_timescales(law, p, 0.1);
