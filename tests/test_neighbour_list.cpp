@@ -28,6 +28,18 @@ bool list_covers_contacts(const NeighbourList& list, const Packing& p) {
   return true;
 }
 
+// p with every disk moved by `distance` in a random direction.
+Packing moved_by(const Packing& p, double distance, std::uint64_t seed) {
+  Rng rng(seed);
+  Packing moved = p;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double a = rng.uniform(0.0, 2.0 * M_PI);
+    moved.pos[2 * i] += distance * std::cos(a);
+    moved.pos[2 * i + 1] += distance * std::sin(a);
+  }
+  return moved;
+}
+
 } // namespace
 
 TEST_CASE("cell lists equal the brute-force pair sweep", "[packing][neighbours]") {
@@ -85,13 +97,7 @@ TEST_CASE("moves just under half the skin keep the list, just over rebuild it",
     const double skin = default_skin(p);
     NeighbourList list(skin);
     list.build(p);
-    Rng rng(99);
-    Packing under = p;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double a = rng.uniform(0.0, 2.0 * M_PI);
-      under.pos[2 * i] += 0.499 * skin * std::cos(a);
-      under.pos[2 * i + 1] += 0.499 * skin * std::sin(a);
-    }
+    const Packing under = moved_by(p, 0.499 * skin, 99);
     CHECK_FALSE(list.needs_rebuild(under));
     // Moves that large outrun the near pairs, which are refreshed without a rebuild
     // as long as the Verlet list still holds every pair within near_reach of contact.
@@ -136,13 +142,7 @@ TEST_CASE("near pairs: moves under half the near reach keep them, over it refres
     list.build(p);
     const double reach = list.near_reach();
     REQUIRE(reach == Approx(0.2 * list.skin()));
-    Rng rng(5);
-    Packing under = p;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double a = rng.uniform(0.0, 2.0 * M_PI);
-      under.pos[2 * i] += 0.499 * reach * std::cos(a);
-      under.pos[2 * i + 1] += 0.499 * reach * std::sin(a);
-    }
+    const Packing under = moved_by(p, 0.499 * reach, 5);
     INFO("delta = " << delta);
     CHECK_FALSE(list.near_pairs_stale(under));
     CHECK_FALSE(list.update(under));
