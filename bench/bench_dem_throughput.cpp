@@ -118,9 +118,11 @@ int main(int argc, char** argv) {
       {"mix50_50", composition_from_fn(1.0 / 1.4, 0.5, n)},
   };
   // pairs/N: the near pairs the force loop visits; verlet/N: the list they are
-  // refreshed from (refreshes), rebuilt from the cells (rebuilds).
-  std::printf("%-16s %6s %6s %8s %8s %8s %8s %10s %10s %12s %14s\n", "case", "N_L", "N_S", "phi",
-              "pairs/N", "verlet/N", "Z", "refreshes", "rebuilds", "Mp-st/s wall", "Mp-st/s CPU");
+  // refreshed from (refreshes), rebuilt from the cells (rebuilds); sweeps: the
+  // steps whose displacements were checked disk by disk, not bounded by max |v| dt.
+  std::printf("%-16s %6s %6s %8s %8s %8s %8s %10s %10s %8s %12s %14s\n", "case", "N_L", "N_S",
+              "phi", "pairs/N", "verlet/N", "Z", "refreshes", "rebuilds", "sweeps", "Mp-st/s wall",
+              "Mp-st/s CPU");
   double per_particle[3] = {0, 0, 0};
   int k = 0;
   for (const Case& c : cases) {
@@ -135,6 +137,7 @@ int main(int argc, char** argv) {
       write_lammps(lammps_prefix, c.name, sys, dt, steps);
     const std::size_t builds0 = sys.neighbours().builds();
     const std::size_t refreshes0 = sys.neighbours().near_refreshes();
+    const std::size_t sweeps0 = sys.neighbours().displacement_sweeps();
     const FixedBox box{sys.packing().box};
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpu_seconds();
@@ -145,13 +148,14 @@ int main(int argc, char** argv) {
     const double work = static_cast<double>(n) * static_cast<double>(steps);
     per_particle[k++] = work / cpu;
     const double per_disk = 1.0 / static_cast<double>(n);
-    std::printf("%-16s %6zu %6zu %8.4f %8.2f %8.2f %8.3f %10zu %10zu %12.2f %14.2f\n", c.name,
+    std::printf("%-16s %6zu %6zu %8.4f %8.2f %8.2f %8.3f %10zu %10zu %8zu %12.2f %14.2f\n", c.name,
                 c.composition.n_large, c.composition.n_small, sys.phi(),
                 static_cast<double>(sys.neighbours().pairs().size()) * per_disk,
                 static_cast<double>(sys.neighbours().verlet_pairs().size()) * per_disk,
                 2.0 * static_cast<double>(sys.totals().contacts) * per_disk,
                 sys.neighbours().near_refreshes() - refreshes0, sys.neighbours().builds() - builds0,
-                work / wall / 1e6, work / cpu / 1e6);
+                sys.neighbours().displacement_sweeps() - sweeps0, work / wall / 1e6,
+                work / cpu / 1e6);
   }
   std::printf("slowdown delta 0.1 vs 0.9 per particle-step (CPU time): %.3f\n",
               per_particle[0] / per_particle[1]);

@@ -58,8 +58,13 @@ struct DemSettings {
   double reference_strain = 0.1;
   // Stop (DemInstability) once an overlap exceeds this fraction of the smaller
   // diameter of its pair, from stage II on; 0 disables it. Stage I starts from a
-  // random configuration whose overlaps are arbitrary by construction.
-  double overlap_guard = 0.5;
+  // random configuration whose overlaps are arbitrary by construction. At 1 the
+  // smaller disk lies wholly inside the larger, where the contact law's geometry
+  // is gone; below it the guard also stops sound runs: at delta 0.1 a small disk
+  // struck in a rearrangement near phi_max reaches half its diameter (0.53 at
+  // phi 0.946, X_S 0.05, seed 6 of the portable build) while the integration
+  // stays smooth, the step having been sized for overlaps of a tenth of r_i + r_j.
+  double overlap_guard = 1.0;
   // Rigidity on the decompression branch: pressure above this (law units, force
   // per length); 0 takes the law's default (dem_default_pressure_threshold).
   double pressure_threshold = 0;

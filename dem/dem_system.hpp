@@ -5,6 +5,7 @@
 #include "dem/instability.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/elastic_force_kernel.hpp"
+#include "packing/magnitude_key.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
 #include "packing/pair_forces.hpp"
@@ -171,14 +172,20 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     const double l_new = box.box(t_new);
     const double s = l_new / packing_.box;
     // The prediction needs only F(t), so it rides along with the first kick.
+    std::int32_t fastest = 0;
     for (std::size_t q = 0; q < n2; ++q) {
       const double kick = h * f[q] * im[q];
       v[q] = c * v[q] + kick;
       x[q] = (x[q] + dt * v[q]) * s;
       vp[q] = c * (v[q] + kick);
+      fastest = std::max(fastest, magnitude_key(v[q]));
     }
+    // In units of the box, each coordinate moved by dt v / L (the rescaling
+    // apart), so no disk moved further than sqrt(2) dt max |v_q| / L: the list
+    // skips its sweep over the displacements until these steps add up.
+    const double moved = std::sqrt(2.0) * dt * above_magnitude_key(fastest) / packing_.box;
     packing_.box = l_new;
-    list_.update(packing_);
+    list_.update(packing_, moved);
     compute_forces(law, vp, box.strain_rate(t_new));
     // Counting, not testing, keeps the loop free of exits (and SIMD); v * 0 is
     // not 0 exactly when v is NaN or infinite.

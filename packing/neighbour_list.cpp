@@ -1,6 +1,7 @@
 #include "packing/neighbour_list.hpp"
 
 #include "packing/error.hpp"
+#include "packing/magnitude_key.hpp"
 
 #include <algorithm>
 #include <array>
@@ -26,32 +27,37 @@ std::uint64_t next_list_id() {
   return ++last_id;
 }
 
-// Whether some disk may have moved far enough since the reference positions
-// (reduced: positions / box) that a pair then at least a + range apart (a = r_i +
-// r_j <= max_pair_range) is now closer than a. After rescaling by s and moves of
-// at most m (in box units) it is at least s (a + range) - 2 L m apart.
-bool moved_too_far(const Packing& p, const std::vector<double>& reduced_ref, double box_ref,
-                   double range, double max_pair_range) {
+// How far (in box units: positions / box) a disk may move from the reference
+// positions before a pair then at least a + range apart (a = r_i + r_j <=
+// max_pair_range) could be closer than a: after rescaling by s and moves of at
+// most m it is at least s (a + range) - 2 L m apart. Zero or less: no move is safe.
+double move_allowance(const Packing& p, double box_ref, double range, double max_pair_range) {
   const double s = p.box / box_ref;
   const double margin = s * range + std::min(0.0, (s - 1.0) * max_pair_range);
-  if (margin <= 0.0)
-    return true;
+  return margin / (2.0 * p.box);
+}
+
+// At least the largest squared displacement of a disk from the reference (reduced
+// positions), in box units, and above it by a millionth at most (magnitude_key):
+// a max of integer keys leaves a loop without exits that the compiler vectorises.
+double largest_squared_move(const Packing& p, const std::vector<double>& reduced_ref) {
   const double inv_box = 1.0 / p.box;
-  const double limit = margin / (2.0 * p.box); // on m, in reduced units
-  const double limit2 = limit * limit;
   const std::size_t n = p.size();
-  // Counting the disks that moved too far, rather than stopping at the first,
-  // leaves a loop without exits that the compiler vectorises: the common answer
-  // is "no", which has to look at every disk anyway.
   const double* x = p.pos.data();
   const double* x0 = reduced_ref.data();
-  std::size_t too_far = 0;
+  std::int32_t largest = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
     const double dv = minimum_image(x[2 * i + 1] * inv_box - x0[2 * i + 1], 1.0, 1.0);
-    too_far += du * du + dv * dv > limit2 ? 1 : 0;
+    largest = std::max(largest, magnitude_key(du * du + dv * dv));
   }
-  return too_far > 0;
+  return above_magnitude_key(largest);
+}
+
+bool moved_too_far(const Packing& p, const std::vector<double>& reduced_ref, double box_ref,
+                   double range, double max_pair_range) {
+  const double allowance = move_allowance(p, box_ref, range, max_pair_range);
+  return allowance <= 0.0 || largest_squared_move(p, reduced_ref) > allowance * allowance;
 }
 
 struct SpeciesGroup {
@@ -240,6 +246,7 @@ void NeighbourList::refresh_near(const Packing& p) {
   for (std::size_t k = 0; k < 2 * p.size(); ++k)
     reduced_at_near_[k] = x[k] * inv_box;
   box_at_near_ = box;
+  moved_since_near_ = 0.0;
   ++near_refreshes_;
   near_id_ = next_list_id();
 }
@@ -258,15 +265,24 @@ bool NeighbourList::needs_rebuild(const Packing& p, double reserve) const {
   return moved_too_far(p, reduced_at_build_, box_at_build_, skin_ - reserve / s, max_pair_range_);
 }
 
+bool NeighbourList::near_pairs_usable(const Packing& p) const {
+  return builds_ > 0 && !stale_ && p.size() == size_at_build_;
+}
+
 bool NeighbourList::near_pairs_stale(const Packing& p) const {
-  if (builds_ == 0 || stale_ || p.size() != size_at_build_)
-    return true;
-  return moved_too_far(p, reduced_at_near_, box_at_near_, near_reach(), max_pair_range_);
+  return !near_pairs_usable(p) ||
+         moved_too_far(p, reduced_at_near_, box_at_near_, near_reach(), max_pair_range_);
 }
 
 bool NeighbourList::update(const Packing& p) {
-  if (!near_pairs_stale(p))
-    return false;
+  if (near_pairs_usable(p)) {
+    const double allowance = move_allowance(p, box_at_near_, near_reach(), max_pair_range_);
+    const double moved2 = largest_squared_move(p, reduced_at_near_);
+    ++displacement_sweeps_;
+    moved_since_near_ = std::sqrt(moved2);
+    if (allowance > 0.0 && moved2 <= allowance * allowance)
+      return false;
+  }
   // The near pairs are picked from the Verlet list, so every pair outside that
   // list must be at least near_reach from contact now.
   if (needs_rebuild(p, near_reach()))
@@ -274,6 +290,18 @@ bool NeighbourList::update(const Packing& p) {
   else
     refresh_near(p);
   return true;
+}
+
+bool NeighbourList::update(const Packing& p, double moved) {
+  moved_since_near_ += moved;
+  if (near_pairs_usable(p)) {
+    const double allowance = move_allowance(p, box_at_near_, near_reach(), max_pair_range_);
+    // The caller's bounds and the positions are rounded apart, by about 1e-16 of
+    // a coordinate per step: a hundredth of the allowance covers that many times.
+    if (moved_since_near_ < 0.99 * allowance)
+      return false;
+  }
+  return update(p);
 }
 
 std::vector<PairIndex> brute_force_pairs(const Packing& p, double skin) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace bijam {
@@ -39,6 +40,13 @@ public:
   // Refreshes the near pairs (rebuilding the Verlet list first if it must) when a
   // contact might otherwise be missed; returns whether pairs() changed.
   bool update(const Packing& p);
+  // The same for a caller that integrates the motion and knows that no disk moved
+  // further than `moved` (box units: positions / box, the box's rescaling apart)
+  // since its previous update: the sweep over every disk's displacement is done
+  // only once these bounds, summed since the near pairs were picked, approach
+  // what the near reach allows. Positions changed without an update make the
+  // bound wrong; update(p) starts it afresh from the displacements it measures.
+  bool update(const Packing& p, double moved);
   // True once the displacements since the last build, together with any affine
   // rescaling of the box, could have brought a pair from outside the Verlet list
   // closer than r_i + r_j + reserve.
@@ -60,6 +68,8 @@ public:
   double near_reach() const { return near_fraction_ * skin_; }
   std::size_t builds() const { return builds_; }
   std::size_t near_refreshes() const { return near_refreshes_; }
+  // How many updates swept every disk's displacement (the others were bounded).
+  std::size_t displacement_sweeps() const { return displacement_sweeps_; }
   // Unique across all lists of the process: what was computed for one set of
   // pairs() (per-pair constants) is recognised by it, even after the list is gone.
   std::uint64_t build_id() const { return near_id_; }
@@ -68,6 +78,7 @@ public:
 
 private:
   void refresh_near(const Packing& p);
+  bool near_pairs_usable(const Packing& p) const; // built, skin unchanged, same disks
 
   double skin_;
   double near_fraction_;
@@ -83,7 +94,10 @@ private:
   std::vector<std::uint32_t> near_source_;
   std::vector<double> reduced_at_near_; // positions / box at the last refresh
   double box_at_near_ = 0.0;
+  // At least the largest displacement since the last refresh, in box units.
+  double moved_since_near_ = std::numeric_limits<double>::infinity();
   std::size_t near_refreshes_ = 0;
+  std::size_t displacement_sweeps_ = 0;
   std::uint64_t near_id_ = 0;
   // Scratch kept between builds so that rebuilding allocates nothing.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, first_of_;

@@ -1,5 +1,6 @@
 #include "dem/box_motion.hpp"
 #include "dem/contact_damping.hpp"
+#include "dem/dem_backend.hpp"
 #include "dem/dem_system.hpp"
 #include "dem/dem_units.hpp"
 #include "packing/composition.hpp"
@@ -155,7 +156,8 @@ TEST_CASE("the box follows the cosine ramp and moves disks affinely", "[dem][box
     CHECK(v == 0.0);
 }
 
-TEST_CASE("a run that blows up stops with DemInstability, naming its stage and phi",
+TEST_CASE("a run that blows up stops with DemInstability under the default guard, naming its "
+          "stage and phi",
           "[dem][guard]") {
   const ContactLaw law = Harmonic{};
   const Dense d = dense_packing(law, 64, 4);
@@ -164,7 +166,7 @@ TEST_CASE("a run that blows up stops with DemInstability, naming its stage and p
                 default_skin(d.packing));
   sys.set_dt(2.0 * d.t_c_min);
   sys.set_stage("test");
-  sys.set_overlap_guard(0.5);
+  sys.set_overlap_guard(DemSettings{}.overlap_guard);
   try {
     sys.advance(100000, FixedBox{d.packing.box}, [] { return false; });
     FAIL("the unstable run did not stop");

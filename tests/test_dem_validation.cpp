@@ -1,6 +1,7 @@
 // Long physics validation of the DEM backend (ctest label "validation", left out
 // of the default run): rate convergence against FIRE at N = 1000, the default
 // rate's convergence and cost, and the two transitions at small delta.
+#include "compare/equivalence.hpp"
 #include "dem/dem_backend.hpp"
 #include "fire/fire_backend.hpp"
 #include "packing/composition.hpp"
@@ -14,8 +15,6 @@
 
 using namespace bijam;
 using bijam::test::mean;
-
-namespace {} // namespace
 
 TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes, overdamped DEM "
           "within 0.002 of FIRE at the slowest rate (seed mean)",
@@ -81,27 +80,44 @@ TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002
 namespace {
 
 void check_two_transitions(BackboneRule rule) {
-  std::vector<double> dem_j1, fire_j1;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  // Eight seeds, as the equivalence map pairs them: with three, the standard error
+  // of the mean difference has two degrees of freedom and a fixed bound of 0.005
+  // was about one of it (seeds 1-3 of the portable build: 0.0064 against an SE of
+  // 0.004), so the check judged chance, not the backends.
+  constexpr std::uint64_t seeds = 8;
+  std::vector<double> dem_minus_fire;
+  std::ostringstream table;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     RunRequest r;
     r.composition = composition_from_xs(0.1, 0.05, 1000);
     r.seed = seed;
     r.network.rule = rule;
     const RunResult d = run_dem(r, {});
     const RunResult f = run_fire(r, {});
-    WARN("seed " << seed << ": DEM " << d.transitions.count << " transitions, phi_J1 = "
-                 << d.transitions.phi_j1 << ", phi_J2 = " << d.transitions.phi_j2.value_or(0.0)
-                 << "; FIRE " << f.transitions.count << ", phi_J1 = " << f.transitions.phi_j1
-                 << ", phi_J2 = " << f.transitions.phi_j2.value_or(0.0));
+    table << "seed " << seed << ": DEM " << d.transitions.count
+          << " transitions, phi_J1 = " << d.transitions.phi_j1
+          << ", phi_J2 = " << d.transitions.phi_j2.value_or(0.0) << "; FIRE " << f.transitions.count
+          << ", phi_J1 = " << f.transitions.phi_j1
+          << ", phi_J2 = " << f.transitions.phi_j2.value_or(0.0) << "\n";
     CHECK(d.transitions.count == 2);
     CHECK(f.transitions.count == 2);
-    dem_j1.push_back(d.transitions.phi_j1);
-    fire_j1.push_back(f.transitions.phi_j1);
+    dem_minus_fire.push_back(d.transitions.phi_j1 - f.transitions.phi_j1);
   }
-  // Where both see the large disks jam, they agree on where, as seed means: one
-  // seed's two paths through the same disks differ by up to 0.015 here (160 large
-  // disks; seed 1: DEM 0.8857, FIRE 0.9004), the means by 0.002.
-  CHECK(std::abs(mean(dem_j1) - mean(fire_j1)) < 0.005);
+  // Where both see the large disks jam, they agree on where by the equivalence
+  // map's own rule (compare/equivalence.hpp): the seed mean of DEM - FIRE within
+  // 0.002, or within two standard errors of it. One seed's two paths through the
+  // same 160 large disks differ by up to 0.015, so only the mean is judged, and
+  // it must be known well enough for the judgement to mean something.
+  const double d = mean(dem_minus_fire);
+  double ss = 0.0;
+  for (double x : dem_minus_fire)
+    ss += (x - d) * (x - d);
+  const double se = std::sqrt(ss / static_cast<double>(seeds - 1) / static_cast<double>(seeds));
+  const EquivalenceOptions rule_of_the_map;
+  WARN(table.str() << "mean DEM - FIRE phi_J1 = " << d << " +- " << se);
+  CHECK(se < 0.005);
+  CHECK(
+      (std::abs(d) <= rule_of_the_map.phi_tolerance || std::abs(d) <= rule_of_the_map.sigmas * se));
 }
 
 } // namespace

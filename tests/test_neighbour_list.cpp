@@ -194,6 +194,64 @@ TEST_CASE("near pairs cover every contact along a random walk under compression"
   }
 }
 
+TEST_CASE("bounded moves skip the displacement sweeps and still cover every contact",
+          "[packing][neighbours]") {
+  const Composition c = composition_from_xs(0.3, 0.4, 500);
+  Packing p = random_packing(c, 0.75, 23);
+  NeighbourList list(default_skin(p), 0.3);
+  list.build(p);
+  Rng rng(8);
+  const double step = 0.01 * default_skin(p);
+  const int steps = 300;
+  for (int k = 0; k < steps; ++k) {
+    // Each coordinate moves by at most `step`, so each disk by sqrt(2) step.
+    const double moved = std::sqrt(2.0) * step / p.box;
+    for (double& x : p.pos)
+      x += rng.uniform(-step, step);
+    p.set_phi(p.phi() * 1.0002);
+    list.update(p, moved);
+    INFO("step " << k);
+    REQUIRE(list_covers_contacts(list, p));
+  }
+  CHECK(list.near_refreshes() > list.builds());
+  CHECK(list.displacement_sweeps() < steps / 2);
+  CHECK(list.displacement_sweeps() >= list.near_refreshes() - 1);
+}
+
+TEST_CASE("a disk moved straight by its bound refreshes the near pairs once past half the reach",
+          "[packing][neighbours]") {
+  const Composition c = composition_from_xs(0.5, 0.5, 400);
+  Packing p = random_packing(c, 0.8, 17);
+  NeighbourList list(default_skin(p), 0.2);
+  list.build(p);
+  const double reach = list.near_reach();
+  const double stride = 0.3 * reach;
+  p.pos[0] += stride;
+  CHECK_FALSE(list.update(p, stride / p.box));
+  CHECK(list.displacement_sweeps() == 0);
+  p.pos[0] += stride; // 0.6 of the reach: a pair may now be missed
+  CHECK(list.update(p, stride / p.box));
+  CHECK(list.builds() == 1);
+  CHECK(list.near_refreshes() == 2);
+  CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, reach)));
+}
+
+TEST_CASE("a plain update measures the displacements that bounded ones then add to",
+          "[packing][neighbours]") {
+  const Composition c = composition_from_xs(0.5, 0.5, 400);
+  Packing p = random_packing(c, 0.8, 17);
+  NeighbourList list(default_skin(p), 0.2);
+  list.build(p);
+  const double reach = list.near_reach();
+  p.pos[0] += 0.4 * reach;
+  CHECK_FALSE(list.update(p)); // measured: 0.4 of the reach, under half of it
+  CHECK(list.displacement_sweeps() == 1);
+  p.pos[0] += 0.2 * reach;
+  CHECK(list.update(p, 0.2 * reach / p.box)); // 0.6 in all
+  CHECK(list.near_refreshes() == 2);
+  CHECK(normalised(list.pairs()) == normalised(brute_force_pairs(p, reach)));
+}
+
 TEST_CASE("a near-pair fraction outside (0, 1] is refused", "[packing][neighbours]") {
   CHECK_THROWS_WITH(NeighbourList(0.1, 0.0), Catch::Contains("must be in (0, 1]"));
   CHECK_THROWS_WITH(NeighbourList(0.1, 1.5), Catch::Contains("must be in (0, 1]"));
