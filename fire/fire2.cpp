@@ -2,6 +2,7 @@
 
 #include "fire/builtin_minimisers.hpp"
 #include "packing/error.hpp"
+#include "packing/magnitude_key.hpp"
 #include "packing/pair_forces.hpp"
 
 #include <algorithm>
@@ -125,6 +126,7 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
     double power = sums.power;
     const double force_norm2 = sums.force_norm2;
     double velocity_norm2 = sums.velocity_norm2;
+    double undone = 0.0; // the inertia correction's largest move of a coordinate
     max_force2 = sums.max_force2;
 
     if (!std::isfinite(summary.energy) || !std::isfinite(force_norm2)) {
@@ -171,10 +173,13 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
         alpha = p_.alpha_start;
       }
       // Undo half of the last move, which overshot: the paper's inertia correction.
+      std::int32_t fastest = 0;
       for (std::size_t k = 0; k < dofs; ++k) {
         x[k] -= 0.5 * dt * v[k];
+        fastest = std::max(fastest, magnitude_key(v[k]));
         v[k] = 0.0;
       }
+      undone = 0.5 * dt * above_magnitude_key(fastest);
       power = 0.0;
       velocity_norm2 = 0.0;
     }
@@ -185,13 +190,18 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
         std::max(0.0, velocity_norm2 + 2.0 * dt * power + dt * dt * force_norm2);
     const double keep = 1.0 - alpha;
     const double steer = force_norm2 > 0.0 ? alpha * std::sqrt(kicked_norm2 / force_norm2) : 0.0;
+    std::int32_t fastest = 0;
     for (std::size_t k = 0; k < dofs; ++k) {
       const double kicked = v[k] + dt * f[k];
       v[k] = keep * kicked + steer * f[k];
       x[k] += dt * v[k];
+      fastest = std::max(fastest, magnitude_key(v[k]));
     }
-
-    summary = landscape.evaluate(force_);
+    // Each coordinate moved by at most undone + dt max |v_k|, so no disk moved
+    // further than sqrt(2) times that since the last evaluation: the list needs
+    // no sweep over the displacements to know it.
+    const double moved = std::sqrt(2.0) * (undone + dt * above_magnitude_key(fastest));
+    summary = landscape.evaluate(force_, moved);
     ++report.force_evaluations;
     ++step;
     if (p_.stable_fraction > 0.0 && p_.stable_refresh > 0 && step % p_.stable_refresh == 0) {

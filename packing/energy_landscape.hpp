@@ -19,6 +19,10 @@ public:
 
   // Energy at packing().pos; writes the forces (minus the gradient) into `force`.
   ForceSummary evaluate(std::vector<double>& force);
+  // The same for a caller that moved no disk further than `moved` (a length) since
+  // its previous evaluation, at the same box: the neighbour list then trusts the
+  // bound instead of sweeping the displacements (NeighbourList::update).
+  ForceSummary evaluate(std::vector<double>& force, double moved);
 
   Packing& packing() { return *packing_; }
   const Packing& packing() const { return *packing_; }
@@ -27,6 +31,8 @@ public:
   std::size_t evaluations() const { return evaluations_; }
 
 private:
+  ForceSummary forces(std::vector<double>& force);
+
   Packing* packing_;
   ContactLaw law_;
   NeighbourList list_;

@@ -6,6 +6,7 @@
 #include "packing/energy_landscape.hpp"
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
+#include "packing/pair_forces.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -209,6 +210,33 @@ TEST_CASE("a random overlapping bidisperse packing relaxes to a force-balanced s
       CHECK(r.energy / 50.0 > 1e-8);
       check_report_matches_packing(landscape, r);
     }
+}
+
+TEST_CASE("FIRE bounds its own moves, so most evaluations skip the displacement sweep, and "
+          "its forces stay those of every contact",
+          "[fire][minimiser]") {
+  const Composition c = composition_from_xs(0.3, 0.5, 400);
+  for (const ContactLaw& law : both_laws()) {
+    INFO(contact_law_name(law));
+    Packing p = random_packing(c, 0.86, 5);
+    EnergyLandscape landscape(p, law, default_skin(p));
+    const MinimiserReport r = Fire2Minimiser().minimise(landscape, MinimiserSettings{});
+    INFO(r.status);
+    CHECK(r.converged);
+    const NeighbourList& list = landscape.neighbours();
+    CHECK(list.displacement_sweeps() < landscape.evaluations() / 2);
+    CHECK(list.near_refreshes() > 1);
+    // Every contact of the final state is among the near pairs, and a list built
+    // afresh gives the same energy and forces to the bit.
+    std::vector<double> force, fresh_force;
+    const ForceSummary kept = elastic_forces(p, list, law, force);
+    Packing copy = p;
+    EnergyLandscape fresh(copy, law, default_skin(copy));
+    const ForceSummary rebuilt = fresh.evaluate(fresh_force);
+    CHECK(kept.energy == rebuilt.energy);
+    CHECK(kept.contacts == rebuilt.contacts);
+    CHECK(force == fresh_force);
+  }
 }
 
 TEST_CASE("FIRE leaves a packing that is already at its minimum alone", "[fire][minimiser]") {
