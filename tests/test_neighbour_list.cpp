@@ -40,6 +40,19 @@ Packing moved_by(const Packing& p, double distance, std::uint64_t seed) {
   return moved;
 }
 
+// 400 disks at phi 0.8, their list just built with a near reach of a fifth of the skin.
+struct BuiltList {
+  Packing packing;
+  NeighbourList list;
+};
+
+BuiltList built_list() {
+  Packing p = random_packing(composition_from_xs(0.5, 0.5, 400), 0.8, 17);
+  NeighbourList list(default_skin(p), 0.2);
+  list.build(p);
+  return {std::move(p), std::move(list)};
+}
+
 } // namespace
 
 TEST_CASE("cell lists equal the brute-force pair sweep", "[packing][neighbours]") {
@@ -220,10 +233,7 @@ TEST_CASE("bounded moves skip the displacement sweeps and still cover every cont
 
 TEST_CASE("a disk moved straight by its bound refreshes the near pairs once past half the reach",
           "[packing][neighbours]") {
-  const Composition c = composition_from_xs(0.5, 0.5, 400);
-  Packing p = random_packing(c, 0.8, 17);
-  NeighbourList list(default_skin(p), 0.2);
-  list.build(p);
+  auto [p, list] = built_list();
   const double reach = list.near_reach();
   const double stride = 0.3 * reach;
   p.pos[0] += stride;
@@ -238,10 +248,7 @@ TEST_CASE("a disk moved straight by its bound refreshes the near pairs once past
 
 TEST_CASE("a plain update measures the displacements that bounded ones then add to",
           "[packing][neighbours]") {
-  const Composition c = composition_from_xs(0.5, 0.5, 400);
-  Packing p = random_packing(c, 0.8, 17);
-  NeighbourList list(default_skin(p), 0.2);
-  list.build(p);
+  auto [p, list] = built_list();
   const double reach = list.near_reach();
   p.pos[0] += 0.4 * reach;
   CHECK_FALSE(list.update(p)); // measured: 0.4 of the reach, under half of it
