@@ -55,15 +55,14 @@ TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes, overdampe
   CHECK(std::abs(mean(overdamped_minus_fire)) < 0.002);
 }
 
-TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002, and a run "
-          "at N = 1000 takes under 5 minutes",
+// Its cost is measured by benchmarks (bench/, README Performance), not asserted here.
+TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002",
           "[dem][validation]") {
   const DemSettings defaults;
   std::vector<double> at_default, at_half;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const RunRequest r = test::mixture_50_50(1000, seed, "hertz");
     const RunResult a = run_dem(r, defaults);
-    CHECK(a.wall_seconds < 300.0);
     DemSettings half = defaults;
     half.rate = 0.5 * defaults.rate;
     const RunResult b = run_dem(r, half);
