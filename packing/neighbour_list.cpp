@@ -54,10 +54,14 @@ double largest_squared_move(const Packing& p, const std::vector<double>& reduced
   return above_magnitude_key(largest);
 }
 
+bool beyond_allowance(double moved2, double allowance) {
+  return allowance <= 0.0 || moved2 > allowance * allowance;
+}
+
 bool moved_too_far(const Packing& p, const std::vector<double>& reduced_ref, double box_ref,
                    double range, double max_pair_range) {
-  const double allowance = move_allowance(p, box_ref, range, max_pair_range);
-  return allowance <= 0.0 || largest_squared_move(p, reduced_ref) > allowance * allowance;
+  return beyond_allowance(largest_squared_move(p, reduced_ref),
+                          move_allowance(p, box_ref, range, max_pair_range));
 }
 
 struct SpeciesGroup {
@@ -276,11 +280,10 @@ bool NeighbourList::near_pairs_stale(const Packing& p) const {
 
 bool NeighbourList::update(const Packing& p) {
   if (near_pairs_usable(p)) {
-    const double allowance = move_allowance(p, box_at_near_, near_reach(), max_pair_range_);
     const double moved2 = largest_squared_move(p, reduced_at_near_);
     ++displacement_sweeps_;
     moved_since_near_ = std::sqrt(moved2);
-    if (allowance > 0.0 && moved2 <= allowance * allowance)
+    if (!beyond_allowance(moved2, move_allowance(p, box_at_near_, near_reach(), max_pair_range_)))
       return false;
   }
   // The near pairs are picked from the Verlet list, so every pair outside that
