@@ -60,7 +60,8 @@ struct StepSums {
 };
 
 // Four partial sums per quantity, so the additions do not wait on one another
-// and the sweep vectorises (one running sum would chain every addition).
+// (one running sum would chain every addition). GCC 12 keeps the sweep scalar
+// (-fopt-info), on either build; the four chains are what it buys.
 StepSums step_sums(const double* f, const double* v, std::size_t dofs) {
   constexpr std::size_t lanes = 4;
   double power[lanes] = {}, f2[lanes] = {}, v2[lanes] = {}, fmax[lanes] = {};

@@ -212,9 +212,6 @@ void NeighbourList::build(const Packing& p) {
     std::sort(from, to, [](const PairIndex& l, const PairIndex& r) { return l.j < r.j; });
   }
 
-  reduced_at_build_.resize(2 * n);
-  for (std::size_t k = 0; k < 2 * n; ++k)
-    reduced_at_build_[k] = p.pos[k] * inv_box;
   box_at_build_ = box;
   max_pair_range_ = 2.0 * r_max;
   size_at_build_ = n;
@@ -222,6 +219,7 @@ void NeighbourList::build(const Packing& p) {
   stale_ = false;
   build_id_ = next_list_id();
   refresh_near(p);
+  reduced_at_build_ = reduced_at_near_; // the same positions / box
 }
 
 void NeighbourList::refresh_near(const Packing& p) {
