@@ -271,9 +271,13 @@ bool NeighbourList::near_pairs_usable(const Packing& p) const {
   return builds_ > 0 && !stale_ && p.size() == size_at_build_;
 }
 
+double NeighbourList::near_allowance(const Packing& p) const {
+  return move_allowance(p, box_at_near_, near_reach(), max_pair_range_);
+}
+
 bool NeighbourList::near_pairs_stale(const Packing& p) const {
   return !near_pairs_usable(p) ||
-         moved_too_far(p, reduced_at_near_, box_at_near_, near_reach(), max_pair_range_);
+         beyond_allowance(largest_squared_move(p, reduced_at_near_), near_allowance(p));
 }
 
 bool NeighbourList::update(const Packing& p) {
@@ -281,7 +285,7 @@ bool NeighbourList::update(const Packing& p) {
     const double moved2 = largest_squared_move(p, reduced_at_near_);
     ++displacement_sweeps_;
     moved_since_near_ = std::sqrt(moved2);
-    if (!beyond_allowance(moved2, move_allowance(p, box_at_near_, near_reach(), max_pair_range_)))
+    if (!beyond_allowance(moved2, near_allowance(p)))
       return false;
   }
   // The near pairs are picked from the Verlet list, so every pair outside that
@@ -296,7 +300,7 @@ bool NeighbourList::update(const Packing& p) {
 bool NeighbourList::update(const Packing& p, double moved) {
   moved_since_near_ += moved;
   if (near_pairs_usable(p)) {
-    const double allowance = move_allowance(p, box_at_near_, near_reach(), max_pair_range_);
+    const double allowance = near_allowance(p);
     // The caller's bounds and the positions are rounded apart, by about 1e-16 of
     // a coordinate per step: a hundredth of the allowance covers that many times.
     if (moved_since_near_ < 0.99 * allowance)

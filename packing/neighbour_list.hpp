@@ -77,6 +77,8 @@ public:
   std::uint64_t verlet_build_id() const { return build_id_; }
 
 private:
+  // How far (box units) a disk may move from its place at the last near refresh.
+  double near_allowance(const Packing& p) const;
   void refresh_near(const Packing& p);
   bool near_pairs_usable(const Packing& p) const; // built, skin unchanged, same disks
 
