@@ -1,5 +1,5 @@
 # `cmake --install`: the bijam executable, every library with its headers (under
-# include/bijam/, included as "packing/packing.hpp" and so on) and a CMake package,
+# include/bijam/, included as <bijam/packing/packing.hpp> and so on) and a CMake package,
 # so another project can write
 #   find_package(bijam CONFIG REQUIRED)
 #   target_link_libraries(app PRIVATE bijam::bijam)
@@ -24,10 +24,13 @@ install(FILES ${PROJECT_BINARY_DIR}/generated/packing/version.hpp
         DESTINATION ${bijam_include_dir}/packing)
 
 install(TARGETS bijam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# include/ gives a consumer <bijam/packing/packing.hpp>, which cannot clash with another
+# library's packing/; include/bijam/ stays because the installed headers include one another
+# as "packing/packing.hpp", as they do in the source tree.
 install(TARGETS ${bijam_libraries} bijam_all
         EXPORT bijamTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${bijam_include_dir})
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${bijam_include_dir})
 set(bijam_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/bijam)
 install(EXPORT bijamTargets NAMESPACE bijam:: DESTINATION ${bijam_cmake_dir})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/bijamConfig.cmake.in

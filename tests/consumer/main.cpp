@@ -1,7 +1,7 @@
 // A program of another project: bijam's composition rule from the installed headers
 // and libraries. Prints N_L, N_S for delta = 0.5, X_S = 0.2, N = 100.
-#include "packing/composition.hpp"
-#include "packing/version.hpp"
+#include <bijam/packing/composition.hpp>
+#include <bijam/packing/version.hpp>
 
 #include <cstdio>
 
