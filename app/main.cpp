@@ -1,3 +1,4 @@
+#include "app/analyse_command.hpp"
 #include "app/compare_command.hpp"
 #include "app/converge_command.hpp"
 #include "app/diagram_command.hpp"
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   bijam::app::require_plain_numbers(app);
   bijam::app::ReanalyseCommand reanalyse(app);
   bijam::app::EquivalenceCommand equivalence(app);
+  bijam::app::AnalyseCommand analyse(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';
@@ -118,6 +120,8 @@ int main(int argc, char** argv) {
       return compare.execute();
     if (reanalyse.command()->parsed())
       return reanalyse.execute();
+    if (analyse.command()->parsed())
+      return analyse.execute();
     if (equivalence.command()->parsed())
       return equivalence.execute();
     return fail(2, "no command given; commands are: " + commands);

@@ -2,6 +2,7 @@
 
 #include "compare/convergence_file.hpp"
 #include "compare/scaling_file.hpp"
+#include "io/analysis_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
@@ -70,6 +71,8 @@ const char* kind_name(OutputKind kind) {
     return "configuration export";
   case OutputKind::Picture:
     return "picture";
+  case OutputKind::Analysis:
+    return "analysis file";
   }
   return "file";
 }
@@ -98,6 +101,8 @@ bool is_bijam_output(const std::string& path, OutputKind kind) {
     return is_scaling_file(path);
   case OutputKind::Configuration:
     return is_configuration_file(path);
+  case OutputKind::Analysis:
+    return is_analysis_file(path);
   case OutputKind::Picture: {
     const std::string script = fs::path(path).replace_extension(".gp").string();
     if (path == script)

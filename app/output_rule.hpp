@@ -15,6 +15,7 @@ enum class OutputKind {
   Scaling,       // bijam scaling -o
   Configuration, // bijam export -o (extended XYZ, LAMMPS dump or data)
   Picture,       // bijam render -o (NAME.png with NAME.dat and NAME.gp)
+  Analysis,      // bijam analyse -o
 };
 
 // The overwrite rule: an output is never one of the command's inputs; an existing

@@ -3,6 +3,7 @@
 #include "app/interrupt_handler.hpp"
 #include "app/output_rule.hpp"
 #include "app/plain_numbers.hpp"
+#include "app/progress_printer.hpp"
 #include "app/summary.hpp"
 #include "app/unknown_option.hpp"
 #include "backends/backend_registry.hpp"
@@ -31,9 +32,6 @@
 namespace bijam::app {
 
 namespace {
-
-// Closer centres than this (in d_L) are one point to the force law.
-constexpr double coincidence_distance = 1e-9;
 
 [[noreturn]] void bad(const std::string& what) {
   throw InputError(what);
@@ -366,7 +364,7 @@ int RunCommand::execute() const {
   if (output_opt_->count() > 0)
     check_output(output_, OutputKind::Run, {options_->init_path()}, force_);
   if (!quiet_)
-    spec.request.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+    spec.request.progress = progress_printer();
   guard_output(output_);
 
   const RunResult result = bijam::execute(spec);

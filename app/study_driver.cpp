@@ -1,5 +1,6 @@
 #include "app/study_driver.hpp"
 
+#include "app/progress_printer.hpp"
 #include "app/study_arguments.hpp"
 #include "io/atomic_file.hpp"
 #include "packing/error.hpp"
@@ -27,7 +28,7 @@ BatchOutcome StudyDriver::run(const std::vector<BatchTask>& tasks, std::size_t j
   batch.jobs = jobs > 0 ? jobs : usable_cpus();
   batch.label = label;
   if (!quiet)
-    batch.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+    batch.progress = progress_printer();
   return run_batch(tasks, batch);
 }
 

@@ -3,6 +3,8 @@
 #include "fire/fire_backend.hpp"
 #include "io/run_record.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -10,12 +12,39 @@ namespace bijam::app {
 
 namespace {
 
-std::string state_line(const char* label, double phi, const std::optional<FullState>& state) {
-  std::string line = fmt::format("  {} = {:.10g}", label, phi);
+// The resolution phi_J is located to: the FIRE bracket's width, the DEM sample
+// spacing; absent from files that record neither.
+double phi_resolution(const RunResult& r, bool second) {
+  for (const char* key : {second ? "j2_resolution" : "j1_resolution", "sample_dphi"})
+    if (const ParameterValue* v = r.parameters.find(key); v && std::holds_alternative<double>(*v))
+      return std::get<double>(*v);
+  return 0.0;
+}
+
+// One digit beyond the resolution, so the last printed digit is the uncertain one.
+int phi_decimals(double resolution) {
+  if (!(resolution > 0.0))
+    return 10;
+  return std::clamp(static_cast<int>(std::ceil(-std::log10(resolution))) + 1, 3, 10);
+}
+
+std::string text_parameter(const RunResult& r, const char* key) {
+  const ParameterValue* v = r.parameters.find(key);
+  return v && std::holds_alternative<std::string>(*v) ? std::get<std::string>(*v) : "";
+}
+
+std::string state_line(const char* label, double phi, double resolution,
+                       const std::optional<FullState>& state, bool ns_of_all) {
+  std::string line = fmt::format("  {} = {:.{}f}", label, phi, phi_decimals(resolution));
+  if (resolution > 0.0)
+    line += fmt::format(" (resolution {:.0e})", resolution);
   if (state) {
     const StateObservables& o = state->observables;
-    line += fmt::format("   n_L = {:.6g}  n_S = {:.6g}  <alpha> = {:.4g}  Z = {:.6g}  P = {:.4g}",
-                        o.n_large, o.n_small, o.mean_overlap, o.z_mean, o.pressure);
+    line += fmt::format(":  n_L = {:.4f}  n_S = {:.4f}  Z = {:.4f}  Z_backbone = {:.4f}  "
+                        "<alpha> = {:.3g} d_L  P = {:.4g} F_0/d_L",
+                        o.n_large, o.n_small, o.z_mean, o.z_backbone, o.mean_overlap, o.pressure);
+    if (ns_of_all)
+      line += fmt::format("  n_S_of_all = {:.4f}", o.n_small_of_all);
   }
   return line + "\n";
 }
@@ -41,10 +70,22 @@ std::string human_summary(const RunResult& r, const std::string& output) {
     const bool quench =
         protocol && std::holds_alternative<std::string>(*protocol) &&
         std::get<std::string>(*protocol) == fire_protocol_names.name(FireProtocol::Quench);
-    out += quench ? " (quench protocol):\n" : " (decompression branch):\n";
-    out += state_line("phi_J1", t.phi_j1, r.state_j1);
+    out += quench ? " (quench protocol)" : " (decompression branch)";
+    // n_L and n_S follow the run's backbone rule and normalisation: name both.
+    const std::string rule = text_parameter(r, "backbone_rule");
+    const std::string ns = text_parameter(r, "ns_normalisation");
+    if (!rule.empty())
+      out += fmt::format("; backbone rule {}", rule);
+    out += "; n_L = N_L^c / N_L and n_S = N_S^c / N_S (of each species)";
+    const bool of_all = ns == "all";
+    if (of_all)
+      out += ", n_S_of_all = N_S^c / N (what the J2 rule compared)";
+    out += ":\n";
+    out += state_line("phi_J1", t.phi_j1, phi_resolution(r, false), r.state_j1, of_all);
     if (t.count == 2 && t.phi_j2)
-      out += state_line("phi_J2", *t.phi_j2, r.state_j2);
+      out += state_line("phi_J2", *t.phi_j2, phi_resolution(r, true), r.state_j2, of_all);
+    out += "  units: d_L the large diameter, F_0 the contact law's force unit (E* d_L^2 hertz, "
+           "k d_L harmonic)\n";
   }
 
   // A time-stepping backend counts steps, a minimising one minimisations.

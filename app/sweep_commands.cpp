@@ -2,6 +2,7 @@
 
 #include "app/interrupt_handler.hpp"
 #include "app/output_rule.hpp"
+#include "app/progress_printer.hpp"
 #include "app/run_command.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
@@ -111,25 +112,6 @@ extern "C" void on_sweep_signal(int sig) {
   const ssize_t ignored = ::write(STDERR_FILENO, msg, len);
   (void)ignored;
   ::_exit(128 + sig);
-}
-
-// On a terminal the per-packing lines redraw one line; redirected, every line stays
-// (a log keeps the whole history).
-std::function<void(const std::string&)> progress_printer() {
-  if (!::isatty(STDERR_FILENO))
-    return [](const std::string& line) { std::cerr << line << std::endl; };
-  auto open = std::make_shared<bool>(false);
-  return [open](const std::string& line) {
-    const bool per_packing =
-        line.find(" done, ") != std::string::npos && line.find("already done") == std::string::npos;
-    if (per_packing) {
-      std::cerr << "\r\033[K" << line << std::flush;
-      *open = true;
-      return;
-    }
-    std::cerr << (*open ? "\n" : "") << line << std::endl;
-    *open = false;
-  };
 }
 
 } // namespace

@@ -10,24 +10,11 @@ namespace bijam {
 namespace {
 
 void classify(ContactNetwork& net, std::size_t n, BackboneRule rule) {
-  net.cls.assign(n, ParticleClass::Rattler);
   net.rule = rule;
-  if (rule == BackboneRule::Pruned) {
-    net.in_backbone = prune_below(net.i, net.j, n, 3);
-    for (std::size_t k = 0; k < n; ++k)
-      if (net.in_backbone[k])
-        net.cls[k] = ParticleClass::Backbone;
-    return;
-  }
+  net.cls = classes_under(net, rule);
   net.in_backbone.assign(n, false);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (net.z[k] >= 4) {
-      net.cls[k] = ParticleClass::Backbone;
-      net.in_backbone[k] = true;
-    } else if (net.z[k] == 3) {
-      net.cls[k] = ParticleClass::Marginal;
-    }
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    net.in_backbone[k] = net.cls[k] == ParticleClass::Backbone;
 }
 
 template <class Law>
@@ -58,6 +45,23 @@ ContactNetwork build_network(const Packing& p, const NeighbourList& list, const 
 }
 
 } // namespace
+
+std::vector<ParticleClass> classes_under(const ContactNetwork& net, BackboneRule rule) {
+  const std::size_t n = net.z.size();
+  std::vector<ParticleClass> cls(n, ParticleClass::Rattler);
+  if (rule == BackboneRule::Pruned) {
+    const std::vector<bool> core = prune_below(net.i, net.j, n, 3);
+    for (std::size_t k = 0; k < n; ++k)
+      if (core[k])
+        cls[k] = ParticleClass::Backbone;
+    return cls;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    cls[k] = net.z[k] >= 4   ? ParticleClass::Backbone
+             : net.z[k] == 3 ? ParticleClass::Marginal
+                             : ParticleClass::Rattler;
+  return cls;
+}
 
 ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
                                const NetworkOptions& opt, ForceSummary& all_pairs) {

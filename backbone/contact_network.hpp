@@ -55,6 +55,10 @@ ContactNetwork contact_network(const Packing& p, const NeighbourList& list, cons
 ContactNetwork contact_network(const Packing& p, const NeighbourList& list, const ContactLaw& law,
                                const NetworkOptions& opt, ForceSummary& all_pairs);
 
+// The classes of the network's disks under `rule`, whatever rule it was built with
+// (its contacts and z are the same under both).
+std::vector<ParticleClass> classes_under(const ContactNetwork& net, BackboneRule rule);
+
 // Iterative removal of disks with fewer than k contacts among the remaining ones
 // (the k-core), in O(n + contacts); returns which disks survive.
 std::vector<bool> prune_below(const std::vector<std::uint32_t>& i,

@@ -126,6 +126,8 @@ FullState capture_state(const Packing& p, const NeighbourList& list, const Conta
   FullState f;
   f.observables = network_observables(p, net, all, kinetic_energy);
   f.packing = p;
+  f.cls_pruned = classes_under(net, BackboneRule::Pruned);
+  f.cls_z4 = classes_under(net, BackboneRule::Paper);
   f.z = std::move(net.z);
   f.cls = std::move(net.cls);
   return f;

@@ -62,7 +62,11 @@ struct FullState {
   StateObservables observables;
   Packing packing;
   std::vector<int> z;
-  std::vector<ParticleClass> cls;
+  std::vector<ParticleClass> cls; // under the run's rule
+  // Under each rule by name (empty for a state read from a file that lacks them):
+  // the pruned rule's (k = 3 core: backbone or rattler) and the z4 rule's (the
+  // paper's Z >= 4 backbone, Z = 3 marginal, Z < 3 rattler).
+  std::vector<ParticleClass> cls_pruned, cls_z4;
 };
 
 FullState capture_state(const Packing& p, const NeighbourList& list, const ContactLaw& law,

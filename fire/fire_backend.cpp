@@ -15,10 +15,6 @@ namespace bijam {
 
 namespace {
 
-// The energy per disk, as a fraction of the rigidity threshold, below which a
-// minimisation may stop and call the state unjammed.
-constexpr double unjammed_floor_fraction = 0.5;
-
 void check_settings(const RunRequest& r, const FireSettings& s) {
   check_phi_order(r);
   if (!(s.phi_step > 0.0 && s.phi_step <= r.phi_max - r.phi0))

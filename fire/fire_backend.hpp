@@ -20,6 +20,10 @@ const char* fire_protocol_name(FireProtocol p);
 // Throws InputError naming the allowed protocols.
 FireProtocol fire_protocol_from_name(const std::string& name);
 
+// The energy per disk, as a fraction of the rigidity threshold, below which a
+// minimisation may stop and call the state unjammed.
+inline constexpr double unjammed_floor_fraction = 0.5;
+
 struct FireSettings {
   FireProtocol protocol = FireProtocol::Decompress;
   std::string minimiser = "fire";

@@ -204,8 +204,19 @@ ReadConfiguration read_extended_xyz(std::istream& is, const std::string& name) {
 
 // What ASE and OVITO read without help: an integer type column (1 large, 2 small,
 // as in the LAMMPS files; ASE takes species strings as chemical symbols, and "Z" as
-// atomic numbers, so neither is used), radius, and phi, delta and the state as
-// key=value pairs beside Lattice, Properties and pbc on the comment line.
+// atomic numbers, so neither is used), radius, masses (bijam's disk mass (d/d_L)^2,
+// as the LAMMPS data file's; ASE's name for the column), and phi, delta and the
+// state as key=value pairs beside Lattice, Properties and pbc on the comment line.
+namespace {
+
+// (d / d_L)^2: relative to the large disk, so that no length scale can overflow it.
+double relative_mass(double r, double r_large) {
+  const double ratio = r_large > 0.0 ? r / r_large : 1.0;
+  return ratio * ratio;
+}
+
+} // namespace
+
 void write_extended_xyz(std::ostream& out, const Packing& p, const DiskLabels& labels) {
   const std::string l = exact(p.box);
   double r_large = 0.0, r_small = 0.0;
@@ -213,7 +224,7 @@ void write_extended_xyz(std::ostream& out, const Packing& p, const DiskLabels& l
     (p.species[i] == Species::Large ? r_large : r_small) = p.radius[i];
   out << p.size() << "\n";
   out << "Lattice=\"" << l << " 0 0 0 " << l << " 0 0 0 " << exact(z_thickness)
-      << "\" Properties=type:I:1:pos:R:3:radius:R:1"
+      << "\" Properties=type:I:1:pos:R:3:radius:R:1:masses:R:1"
       << (labels.z.empty() ? "" : ":coordination:I:1") << (labels.cls.empty() ? "" : ":class:I:1")
       << " pbc=\"T T F\" phi=" << exact(p.phi());
   if (r_large > 0.0 && r_small > 0.0)
@@ -223,7 +234,8 @@ void write_extended_xyz(std::ostream& out, const Packing& p, const DiskLabels& l
   out << " program=bijam units=d_L\n";
   for (std::size_t i = 0; i < p.size(); ++i)
     out << (p.species[i] == Species::Large ? 1 : 2) << " " << coordinate(p, i, 0) << " "
-        << coordinate(p, i, 1) << " 0 " << exact(p.radius[i]) << label_columns(labels, i) << "\n";
+        << coordinate(p, i, 1) << " 0 " << exact(p.radius[i]) << " "
+        << exact(relative_mass(p.radius[i], r_large)) << label_columns(labels, i) << "\n";
 }
 
 } // namespace bijam

@@ -30,7 +30,9 @@ namespace bijam {
 //                     (1 for a state a bisection appended after the regular steps)
 //   /states/J1, J2    present when captured: datasets positions (N x 2, not wrapped
 //                     into the box), radii, species (0 large, 1 small), coordination
-//                     (per-disk Z), class (0 rattler, 1 marginal, 2 backbone);
+//                     (per-disk Z), class (0 rattler, 1 marginal, 2 backbone, under
+//                     the run's rule), class_pruned and class_z4 (the same under each
+//                     rule by name; absent from older files);
 //                     attributes box and every StateObservables field
 //   /warnings         1-D string dataset
 inline constexpr const char* result_program = "bijam";

@@ -78,6 +78,30 @@ constexpr const char* contacts_field = "contacts";
 constexpr const char* converged_field = "converged";
 constexpr const char* bisection_field = "bisection";
 constexpr const char* coordination_field = "coordination";
+
+// The classes under each rule by name, beside `class` (the run's rule's).
+struct RuleClasses {
+  const char* dataset;
+  std::vector<ParticleClass> FullState::*member;
+  const char* description;
+};
+const RuleClasses rule_classes[] = {
+    {"class_pruned", &FullState::cls_pruned,
+     "0 rattler, 2 backbone under the pruned rule (k = 3 core; it has no marginal class)"},
+    {"class_z4", &FullState::cls_z4,
+     "0 rattler (Z < 3), 1 marginal (Z = 3), 2 backbone (Z >= 4): the paper's classes"},
+};
+
+std::vector<std::uint8_t> class_codes(const std::vector<ParticleClass>& cls, std::size_t n,
+                                      const std::string& state) {
+  if (cls.size() != n)
+    throw hdf5::Error(
+        fmt::format("cannot store state {}: {} classes for {} disks", state, cls.size(), n));
+  std::vector<std::uint8_t> codes(n);
+  for (std::size_t k = 0; k < n; ++k)
+    codes[k] = static_cast<std::uint8_t>(cls[k]);
+  return codes;
+}
 constexpr const char* schema2_coordination_field = "z";
 
 const char* stored_name(const DoubleField& f, std::int64_t schema) {
@@ -228,6 +252,9 @@ void write_state(Group& states, const std::string& name, const FullState& s) {
                  {"1", "contact number Z of each disk (contacts above the energy floor)"});
   g.write_uint8s("class", cls,
                  {"code", "0 rattler, 1 marginal, 2 backbone (the run's backbone rule)"});
+  for (const RuleClasses& r : rule_classes)
+    if (!(s.*r.member).empty())
+      g.write_uint8s(r.dataset, class_codes(s.*r.member, n, name), {"code", r.description});
 }
 
 FullState read_state(const Group& states, const std::string& name, std::int64_t schema) {
@@ -271,6 +298,22 @@ FullState read_state(const Group& states, const std::string& name, std::int64_t 
     s.packing.species[k] = static_cast<Species>(species[k]);
     s.cls[k] = static_cast<ParticleClass>(cls[k]);
     s.z[k] = static_cast<int>(z[k]);
+  }
+  // Files before the per-rule classes lack them; the vectors then stay empty.
+  for (const RuleClasses& r : rule_classes) {
+    if (!g.has(r.dataset))
+      continue;
+    const std::vector<std::uint8_t> codes = g.read_uint8s(r.dataset);
+    if (codes.size() != n)
+      throw hdf5::Error(
+          fmt::format("{}/{} holds {} codes for {} disks", g.path(), r.dataset, codes.size(), n));
+    std::vector<ParticleClass>& out = s.*r.member;
+    out.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (codes[k] > 2)
+        throw hdf5::Error(fmt::format("{}/{} holds code {}", g.path(), r.dataset, codes[k]));
+      out[k] = static_cast<ParticleClass>(codes[k]);
+    }
   }
   return s;
 }

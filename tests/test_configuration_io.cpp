@@ -198,12 +198,21 @@ TEST_CASE("the written headers are what the viewers expect", "[io]") {
   CHECK(xyz[0] == "20");
   const std::string l = fmt::format("{}", p.box);
   CHECK(xyz[1].find("Lattice=\"" + l + " 0 0 0 " + l + " 0 0 0 1\"") != std::string::npos);
-  CHECK(xyz[1].find("Properties=type:I:1:pos:R:3:radius:R:1:coordination:I:1:class:I:1") !=
-        std::string::npos);
+  CHECK(
+      xyz[1].find("Properties=type:I:1:pos:R:3:radius:R:1:masses:R:1:coordination:I:1:class:I:1") !=
+      std::string::npos);
   CHECK(xyz[1].find(" pbc=\"T T F\"") != std::string::npos);
   CHECK(xyz[1].find(fmt::format(" phi={} ", p.phi())) != std::string::npos);
   CHECK(xyz[1].find(" delta=0.5 ") != std::string::npos);
   CHECK(xyz[2].rfind("1 ", 0) == 0); // type 1: large
+  {
+    // type x y z radius masses: a large disk's mass (d / d_L)^2 is 1, a small one's delta^2.
+    std::istringstream row(xyz[2]);
+    double type = 0, x = 0, y = 0, z = 0, r = 0, m = 0;
+    row >> type >> x >> y >> z >> r >> m;
+    CHECK(m == 4.0 * r * r);
+    CHECK(m == 1.0);
+  }
   const auto dump = lines_of(text_of(p, ConfigurationFormat::LammpsDump, labels));
   CHECK(dump[0] == "ITEM: TIMESTEP");
   CHECK(dump[4] == "ITEM: BOX BOUNDS pp pp pp");
@@ -392,18 +401,19 @@ TEST_CASE("every bad input is rejected in one line naming the file and line", "[
       no_box[1] = "Properties=species:S:1:pos:R:3:radius:R:1";
       require_rejected(joined(no_box), f, "no box");
       auto oblong = lines;
-      oblong[1] = "Lattice=\"10 0 0 0 11 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1:Z:I:"
-                  "1:class:I:1";
+      oblong[1] = "Lattice=\"10 0 0 0 11 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1:masses:R:"
+                  "1:Z:I:1:class:I:1";
       require_rejected(joined(oblong), f, "not square");
       auto tilted = oblong;
-      tilted[1] = "Lattice=\"10 0 0 1 10 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1:Z:I:"
-                  "1:class:I:1";
+      tilted[1] = "Lattice=\"10 0 0 1 10 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1:masses:R:"
+                  "1:Z:I:1:class:I:1";
       require_rejected(joined(tilted), f, "axis-aligned");
       auto no_radius = lines;
-      no_radius[1] = "Lattice=\"10 0 0 0 10 0 0 0 1\" Properties=species:S:1:pos:R:3:a:R:1:Z:I:"
-                     "1:class:I:1";
+      no_radius[1] = "Lattice=\"10 0 0 0 10 0 0 0 1\" Properties=species:S:1:pos:R:3:a:R:1:masses:R:"
+                     "1:Z:I:1:class:I:1";
       require_rejected(joined(no_radius), f, "no radius");
-      require_rejected(with_field(lines, atom, 5, "4.5"), f, "not a whole number");
+      // type x y z radius masses Z class: Z is field 6.
+      require_rejected(with_field(lines, atom, 6, "4.5"), f, "not a whole number");
       break;
     }
     case ConfigurationFormat::LammpsData: {
