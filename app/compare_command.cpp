@@ -1,5 +1,6 @@
 #include "app/compare_command.hpp"
 
+#include "app/figure_format_option.hpp"
 #include "app/result_side.hpp"
 #include "compare/convergence_file.hpp"
 #include "compare/crosscheck.hpp"
@@ -40,12 +41,14 @@ CompareCommand::CompareCommand(CLI::App& parent) {
                    "replaced)")
       ->required();
   command_->add_option("--worst", worst_, "points listed on stdout")->capture_default_str();
+  add_figure_format_option(*command_, format_);
   command_->footer("Differences are A - B. Exit status: 0 report written; 2 bad input (not a "
                    "bijam sweep or run file, an older schema, no grid point in common, gnuplot "
                    "missing), nothing written; 1 other failure.");
 }
 
 int CompareCommand::execute() const {
+  const FigureFormat format = figure_format_option(format_);
   const fs::path folder = check_report_folder(output_, crosscheck_report_marker);
   const CrosscheckSide a = read_side(a_);
   const CrosscheckSide b = read_side(b_);
@@ -57,8 +60,9 @@ int CompareCommand::execute() const {
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); the report's figure needs "
                      "it (Debian: apt-get install gnuplot-nox)");
-  write_crosscheck_report(folder, a, b, c);
-  std::cout << fmt::format("{}: report.md, delta_phi.png and crosscheck.dat\n", folder.string());
+  write_crosscheck_report(folder, a, b, c, format);
+  std::cout << fmt::format("{}: report.md, {} and crosscheck.dat\n", folder.string(),
+                           picture_name("delta_phi", format));
   for (const std::string& line : crosscheck_summary(a, b, c, worst_))
     std::cout << "  " << line << '\n';
   return 0;

@@ -6,8 +6,8 @@
 
 namespace bijam::app {
 
-// `bijam compare A B -o REPORT/`: two sweep or run files (one per backend, say) at the
-// grid points they share: phi_J1 and phi_J2 differences and transition counts.
+// `bijam compare A B -o REPORT/ [--format png|pdf|svg]`: two sweep or run files (one per backend,
+// say) at the grid points they share: phi_J1 and phi_J2 differences and transition counts.
 class CompareCommand {
 public:
   explicit CompareCommand(CLI::App& parent);
@@ -16,7 +16,7 @@ public:
 
 private:
   CLI::App* command_;
-  std::string a_, b_, output_;
+  std::string a_, b_, output_, format_ = "png";
   std::size_t worst_ = 5;
 };
 

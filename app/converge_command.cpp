@@ -1,6 +1,7 @@
 #include "app/converge_command.hpp"
 
 #include "app/count_trends_json.hpp"
+#include "app/figure_format_option.hpp"
 #include "app/output_rule.hpp"
 #include "app/plain_numbers.hpp"
 #include "app/run_command.hpp"
@@ -220,6 +221,7 @@ ConvergeCommand::ConvergeCommand(CLI::App& parent) {
       ->capture_default_str();
   command_->add_flag("--json", json_, "print one JSON object on stdout instead of the table");
   command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  add_figure_format_option(*command_, format_);
   command_->footer(
       "Every other option is a 'bijam run' option (bijam run --help): the composition "
       "(--delta and --xs or --fn, -N, or --init), --contact, branch limits, thresholds; FIRE "
@@ -230,6 +232,7 @@ ConvergeCommand::ConvergeCommand(CLI::App& parent) {
 
 int ConvergeCommand::execute() const {
   // Everything is checked before the first run starts.
+  const FigureFormat format = figure_format_option(format_);
   const std::vector<std::uint64_t> seeds = parse_seeds(seeds_);
   const std::vector<Rate> rates = parse_rates(rates_);
   const std::vector<std::string> dampings = parse_dampings(damping_);
@@ -348,7 +351,7 @@ int ConvergeCommand::execute() const {
   options.tolerance = tolerance_;
   const ConvergenceAnalysis analysis = analyse_convergence(study, runs, options);
   write_convergence_file(output_, study, runs, analysis, options);
-  write_convergence_report(folder, output_, study, analysis, options);
+  write_convergence_report(folder, output_, study, analysis, options, format);
 
   nlohmann::json lines = nlohmann::json::array();
   std::vector<std::string> table;

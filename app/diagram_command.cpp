@@ -1,5 +1,6 @@
 #include "app/diagram_command.hpp"
 
+#include "app/figure_format_option.hpp"
 #include "compare/diagram_report.hpp"
 #include "io/hdf5_file.hpp"
 #include "packing/error.hpp"
@@ -20,7 +21,7 @@ DiagramCommand::DiagramCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
       "diagram", "The jamming diagram of a sweep: interpolated phi_J surface, maps, the "
                  "emerging point, minima, Furnas limits and f_n table, as report.md with "
-                 "gnuplot figures (PNG), data files and scripts.");
+                 "gnuplot figures (PNG, PDF or SVG), data files and scripts.");
   command_
       ->add_option("sweeps", inputs_,
                    "one or more sweep files (bijam sweep / bijam merge) of the same backend, "
@@ -43,6 +44,7 @@ DiagramCommand::DiagramCommand(CLI::App& parent) {
       ->capture_default_str();
   command_->add_flag("--json", json_,
                      "print the findings and the paper's claims as one JSON object on stdout");
+  add_figure_format_option(*command_, format_);
   command_->footer("Exit status: 0 report written; 2 bad input or gnuplot missing or failing, "
                    "nothing written; 1 other failure.");
 }
@@ -122,6 +124,7 @@ nlohmann::json summary_json(const DiagramSummary& s, const std::vector<std::stri
 } // namespace
 
 int DiagramCommand::execute() const {
+  const FigureFormat format = figure_format_option(format_);
   std::vector<SweepContents> contents;
   const std::vector<TableRow> rows = pooled_rows(inputs_, contents);
   const std::string& first = inputs_.front();
@@ -170,6 +173,7 @@ int DiagramCommand::execute() const {
   opt.phi_mono = phi_mono_;
   opt.gnuplot = gnuplot_;
   opt.resolution = resolution_;
+  opt.format = format;
   const DiagramSummary s = write_diagram_report(in, opt);
   if (json_) {
     std::cout << summary_json(s, inputs_).dump(2) << '\n';

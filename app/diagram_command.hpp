@@ -9,7 +9,8 @@
 namespace bijam::app {
 
 // `bijam diagram SWEEP.h5 [MORE.h5 ...] -o REPORT/ [--phi-mono X] [--gnuplot PROGRAM]
-// [--resolution N] [--json]`: more sweeps of the same backend, law and N add realisations.
+// [--resolution N] [--format png|pdf|svg] [--json]`: more sweeps of the same backend, law and N add
+// realisations.
 class DiagramCommand {
 public:
   explicit DiagramCommand(CLI::App& parent);
@@ -19,7 +20,7 @@ public:
 private:
   CLI::App* command_;
   std::vector<std::string> inputs_;
-  std::string output_, gnuplot_ = "gnuplot";
+  std::string output_, gnuplot_ = "gnuplot", format_ = "png";
   bool json_ = false;
   std::optional<double> phi_mono_;
   std::size_t resolution_ = 201;

@@ -1,5 +1,6 @@
 #include "app/equivalence_command.hpp"
 
+#include "app/figure_format_option.hpp"
 #include "app/result_side.hpp"
 #include "compare/equivalence.hpp"
 #include "compare/equivalence_report.hpp"
@@ -53,11 +54,13 @@ EquivalenceCommand::EquivalenceCommand(CLI::App& parent) {
                        "another overdamped DEM file with more seeds (repeatable)");
   command_->add_option("--add-paper", more_paper_,
                        "another paper-damped DEM file with more seeds (repeatable)");
+  add_figure_format_option(*command_, format_);
   command_->footer("Exit status: 0 report written; 2 bad input, nothing written; 1 other "
                    "failure.");
 }
 
 int EquivalenceCommand::execute() const {
+  const FigureFormat format = figure_format_option(format_);
   if (!(tolerance_ >= 0.0 && tolerance_ <= 0.1))
     throw InputError(fmt::format("--tolerance = {} must lie in [0, 0.1]", tolerance_));
   if (!(sigmas_ >= 0.0 && sigmas_ <= 10.0))
@@ -104,8 +107,9 @@ int EquivalenceCommand::execute() const {
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); the report's maps need it "
                      "(Debian: apt-get install gnuplot-nox)");
-  write_equivalence_report(folder, {&fire, &overdamped, paper ? &*paper : nullptr}, e);
-  std::cout << fmt::format("{}: report.md, maps.png and maps.dat\n", folder.string());
+  write_equivalence_report(folder, {&fire, &overdamped, paper ? &*paper : nullptr}, e, format);
+  std::cout << fmt::format("{}: report.md, {} and maps.dat\n", folder.string(),
+                           picture_name("maps", format));
   for (const std::string& line : equivalence_summary(e))
     std::cout << "  " << line << '\n';
   return 0;

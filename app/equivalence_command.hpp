@@ -7,7 +7,7 @@
 
 namespace bijam::app {
 
-// `bijam equivalence FIRE.h5 DEM_OVERDAMPED.h5 [DEM_PAPER.h5] -o REPORT`: the
+// `bijam equivalence FIRE.h5 DEM_OVERDAMPED.h5 [DEM_PAPER.h5] -o REPORT [--format F]`: the
 // equivalence map of slow DEM and energy minimisation (sweeps/crosscheck/*.toml).
 class EquivalenceCommand {
 public:
@@ -23,6 +23,7 @@ private:
   bool point_errors_ = false;
   bool control_ = false;
   std::string count_rule_ = "sign-test";
+  std::string format_ = "png";
 };
 
 } // namespace bijam::app

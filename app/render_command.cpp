@@ -1,6 +1,7 @@
 #include "app/render_command.hpp"
 
 #include "app/export_command.hpp"
+#include "app/figure_format_option.hpp"
 #include "app/output_rule.hpp"
 #include "backbone/transitions.hpp"
 #include "compare/render.hpp"
@@ -8,6 +9,7 @@
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
 
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 
@@ -15,10 +17,33 @@ namespace bijam::app {
 
 namespace {
 
-std::string describe(const RunResult& run, const std::string& path) {
+namespace fs = std::filesystem;
+
+// The default title: the run, then `what` (enhanced text, one line each); the path
+// drawn as it is written.
+FigureTitle describe(const RunResult& run, const std::string& path, const std::string& what) {
   const Composition& c = run.composition;
-  return fmt::format("{}: {} {}, N = {} (N_L = {}, N_S = {}), delta = {:.4g}, X_S = {:.4g}", path,
-                     run.backend, run.contact, c.total(), c.n_large, c.n_small, c.delta, c.xs);
+  const std::string rest =
+      fmt::format(": {} {}, N = {} (N_L = {}, N_S = {}), δ = {:.4g}, X_S = {:.4g}\n{}", run.backend,
+                  run.contact, c.total(), c.n_large, c.n_small, c.delta, c.xs, what);
+  return {path + rest, enhanced_literal(path) + rest};
+}
+
+std::string text_parameter(const RunResult& run, const char* name) {
+  const ParameterValue* v = run.parameters.find(name);
+  return v && std::holds_alternative<std::string>(*v) ? std::get<std::string>(*v) : std::string();
+}
+
+// --format when given, else the format -o's extension names, else PNG (and -o is
+// refused for its extension).
+FigureFormat picture_format(const std::string& output, const CLI::Option* format_opt,
+                            const std::string& format) {
+  if (format_opt->count() > 0)
+    return figure_format_option(format);
+  const std::string ext = fs::path(output).extension().string();
+  const std::string name = ext.empty() ? ext : ext.substr(1);
+  return figure_format_names.contains(name) ? figure_format_names.parse(name, "--format")
+                                            : FigureFormat::Png;
 }
 
 } // namespace
@@ -43,8 +68,10 @@ RenderCommand::RenderCommand(CLI::App& parent) {
   command_->add_option("--title", title_, "the picture's title (default: what the run is)");
   command_
       ->add_option("-o,--output", output_,
-                   "the PNG to write; NAME.dat and NAME.gp are written beside it")
+                   "the picture to write (NAME.png, .pdf or .svg: --format or the extension "
+                   "picks it); NAME.dat and NAME.gp are written beside it")
       ->required();
+  format_opt_ = add_figure_format_option(*command_, format_);
   add_force_flag(*command_, force_);
   command_->footer("Exit status: 0 drawn; 2 bad input or gnuplot missing (one line on stderr, "
                    "nothing written); 1 gnuplot failed (nothing left behind).");
@@ -57,12 +84,17 @@ int RenderCommand::execute() const {
     throw InputError("--normalisation applies to --fractions only");
   const bool of_all_asked = normalisation_opt_->count() > 0 &&
                             ns_normalisation_names.parse(normalisation_, "--normalisation");
-  const FigureFiles files = figure_files(output_);
+  const FigureFiles files = figure_files(output_, picture_format(output_, format_opt_, format_));
   if (find_gnuplot().empty())
     throw InputError("gnuplot is not installed (not found on PATH); install it (Debian: apt-get "
                      "install gnuplot-nox) to render pictures");
+  // The overwrite rule knows bijam's PNGs; a PDF or SVG this command drew before, with
+  // its script beside it, is bijam's too.
+  const bool own_picture =
+      files.format != FigureFormat::Png && is_bijam_picture(files.picture, files.format);
   for (const std::string& path : {files.picture, files.data, files.script})
-    check_output(path, OutputKind::Picture, {input_}, force_);
+    check_output(path, OutputKind::Picture, {input_},
+                 force_ || (own_picture && path == files.picture));
   const RunResult run = read_run_input(input_, task_opt_, task_);
   const std::string label =
       task_opt_->count() > 0 ? fmt::format("{} task {}", input_, task_) : input_;
@@ -76,20 +108,21 @@ int RenderCommand::execute() const {
                v && std::holds_alternative<std::string>(*v)) {
       of_all = std::get<std::string>(*v) == ns_normalisation_names.name(true);
     }
-    const std::string title =
-        title_.empty() ? describe(run, label) + (of_all ? "\nbackbone fractions over N"
-                                                        : "\nbackbone fractions per species")
-                       : title_;
+    const FigureTitle title = title_.empty() ? describe(run, label,
+                                                        of_all ? "backbone fractions over N"
+                                                               : "backbone fractions per species")
+                                             : FigureTitle{title_, ""};
     figure = fractions_figure(run, files, of_all, title);
   } else {
     const FullState& s = stored_state(run, state_, input_);
     const bool j1 = state_ == "J1";
-    const std::string title =
-        title_.empty() ? fmt::format("{}\nstate {} at phi = {:.5f}, n_L = {:.3f}, n_S = {:.3f}",
-                                     describe(run, label), j1 ? "J1" : "J2", s.observables.phi,
-                                     s.observables.n_large, s.observables.n_small)
-                       : title_;
-    figure = state_figure(s, files, title);
+    const FigureTitle title =
+        title_.empty() ? describe(run, label,
+                                  fmt::format("state {} at φ = {:.5f}, n_L = {:.3f}, n_S = {:.3f}",
+                                              j1 ? "J1" : "J2", s.observables.phi,
+                                              s.observables.n_large, s.observables.n_small))
+                       : FigureTitle{title_, ""};
+    figure = state_figure(s, files, title, text_parameter(run, "backbone_rule"));
   }
   render_figure(figure, files);
   std::cout << fmt::format("wrote {} (data {}, gnuplot script {})\n", files.picture, files.data,

@@ -6,7 +6,7 @@
 
 namespace bijam::app {
 
-// `bijam render RUN.h5 [--state J1|J2 | --fractions] -o PICTURE.png`
+// `bijam render RUN.h5 [--state J1|J2 | --fractions] [--format png|pdf|svg] -o PICTURE`
 class RenderCommand {
 public:
   explicit RenderCommand(CLI::App& parent);
@@ -17,7 +17,8 @@ private:
   CLI::App* command_;
   CLI::Option* state_opt_ = nullptr;
   CLI::Option* normalisation_opt_ = nullptr;
-  std::string input_, state_ = "J1", output_, normalisation_, title_;
+  std::string input_, state_ = "J1", output_, normalisation_, title_, format_ = "png";
+  CLI::Option* format_opt_ = nullptr;
   bool fractions_ = false, force_ = false;
   std::size_t task_ = 0;
   CLI::Option* task_opt_ = nullptr;

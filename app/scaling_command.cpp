@@ -1,5 +1,6 @@
 #include "app/scaling_command.hpp"
 
+#include "app/figure_format_option.hpp"
 #include "app/run_command.hpp"
 #include "app/study_arguments.hpp"
 #include "app/study_driver.hpp"
@@ -131,6 +132,7 @@ ScalingCommand::ScalingCommand(CLI::App& parent) {
                      "what is missing");
   command_->add_flag("--json", json_, "print one JSON object on stdout instead of the table");
   command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  add_figure_format_option(*command_, format_);
   command_->footer(
       "Every other option is a 'bijam run' option (bijam run --help): the composition "
       "(--delta and --xs or --fn), --contact, thresholds, FIRE tolerances. Exit status: 0 done; "
@@ -140,6 +142,7 @@ ScalingCommand::ScalingCommand(CLI::App& parent) {
 
 int ScalingCommand::execute() const {
   // Everything is checked before the first run starts.
+  const FigureFormat format = figure_format_option(format_);
   const std::vector<std::size_t> sizes = parse_sizes(sizes_);
   const std::vector<std::uint64_t> seeds = parse_seeds(seeds_);
   const std::vector<std::string> protocols = parse_protocols(protocols_);
@@ -270,7 +273,7 @@ int ScalingCommand::execute() const {
   options.z_fit_min = z_fit_min_;
   const ScalingAnalysis analysis = analyse_scaling(study, runs, options);
   write_scaling_file(output_, study, runs, analysis, options);
-  write_scaling_report(folder, output_, study, runs, analysis, options);
+  write_scaling_report(folder, output_, study, runs, analysis, options, format);
 
   nlohmann::json lines = nlohmann::json::array();
   if (json_) {

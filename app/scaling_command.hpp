@@ -9,7 +9,8 @@ namespace bijam::app {
 
 // `bijam scaling --delta D (--xs X | --fn F) --sizes 256,512,... --seeds 1-5
 //  [--protocols quench,decompress] [--above-points K] -o OUT.h5 [--report DIR]
-//  [--jobs J] [--resume] [--json] [any other `bijam run` option]`: FIRE runs over N,
+//  [--format png|pdf|svg] [--jobs J] [--resume] [--json] [any other `bijam run` option]`: FIRE runs
+//  over N,
 // seeds and protocols with fresh minimisations above each transition; phi_J(N) and its
 // N -> infinity fits, the exponents above each transition, OUT.h5 and a report folder.
 class ScalingCommand {
@@ -28,7 +29,7 @@ private:
   double nu_ = 0.71;
   std::size_t exponent_min_n_ = 1000;
   double z_fit_min_ = 1e-4;
-  std::string output_, report_;
+  std::string output_, report_, format_ = "png";
   std::size_t jobs_ = 0;
   bool force_ = false;
   bool resume_ = false, json_ = false, quiet_ = false;

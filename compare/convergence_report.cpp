@@ -195,7 +195,7 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
                               l.regime, k),
                   fmt::format("{} {} {}\n", dat(xlimit), dat(f.limit), dat(l.limit_error)));
         clauses.push_back(fmt::format("'' index {} using 1:2:3 with yerrorbars pt 5 ps 1.6 lw 2 "
-                                      "lc rgb '{}' title 'rate -> 0 ({})'",
+                                      "lc rgb '{}' title 'rate → 0 ({})'",
                                       m, colour, l.regime));
       }
     }
@@ -203,8 +203,7 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
       continue;
     // The first clause names the file; every later '' reuses it.
     clauses.front().replace(0, 2, fmt::format("'{}'", fs::path(files.data).filename().string()));
-    panels += fmt::format("set title '{{/Symbol f}}_{{J{}}}'\nset ylabel '{{/Symbol f}}_{{J{}}}'\n",
-                          k, k);
+    panels += fmt::format("set title 'φ_{{J{}}}'\nset ylabel 'φ_{{J{}}}'\n", k, k);
     panels += "plot ";
     for (std::size_t j = 0; j < clauses.size(); ++j)
       panels += (j ? ", \\\n     " : "") + clauses[j];
@@ -215,32 +214,29 @@ Figure rate_figure(const ConvergenceStudy& study, const ConvergenceAnalysis& a,
   const Composition& c = study.composition;
   Figure fig;
   fig.data = p.data;
-  fig.script = fmt::format(
-      "# phi_J against the DEM strain rate, with FIRE as a band; written by bijam converge.\n"
-      "# Restyle freely, then redraw with\n#   gnuplot {}\n# run in this folder.\n"
-      "if (!exists(\"outfile\")) outfile = '{}'\n"
-      "set encoding utf8\n"
-      "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
-      "  set terminal pngcairo size {},{} enhanced font \"sans,12\"\n"
-      "}} else {{\n"
-      "  set terminal png size {},{}\n"
-      "}}\n"
-      "set output outfile\n"
-      "set datafile missing 'NaN'\n"
-      "set logscale x\n"
-      "set format x '10^{{%L}}'\n"
-      "set xrange [{}:{}]\n"
-      "set xlabel 'strain rate d{{/Symbol e}}/dt t_c  (left edge: rate -> 0)'\n"
-      "set grid front lc rgb '#c8c8c8'\n"
-      "set key below vertical maxcols 1 box font ',10'\n"
-      "set multiplot layout 1,{} title '{}'\n"
-      "{}"
-      "unset multiplot\n",
-      fs::path(files.script).filename().string(), fs::path(files.picture).filename().string(),
-      700 * n_panels, 800, 700 * n_panels, 800, dat(xlo), dat(xhi), n_panels,
-      fmt::format("{{/Symbol d}} = {:.4g}, X_S = {:.4g}, N = {}, {}, {} seed(s)", c.delta, c.xs,
-                  c.total(), study.contact, study.seeds.size()),
-      panels);
+  fig.script =
+      fmt::format("# phi_J against the DEM strain rate, with FIRE as a band; written by bijam "
+                  "converge.\n# Restyle freely, then redraw with\n#   gnuplot {}\n# run in "
+                  "this folder.\n"
+                  "if (!exists(\"outfile\")) outfile = '{}'\n",
+                  fs::path(files.script).filename().string(),
+                  fs::path(files.picture).filename().string()) +
+      terminal_lines(files.format, std::to_string(700 * n_panels), "800") +
+      fmt::format("set output outfile\n"
+                  "set datafile missing 'NaN'\n"
+                  "set logscale x\n"
+                  "set format x '10^{{%L}}'\n"
+                  "set xrange [{}:{}]\n"
+                  "set xlabel 'strain rate dε/dt t_c  (left edge: rate → 0)'\n"
+                  "set grid front lc rgb '#c8c8c8'\n"
+                  "set key below vertical maxcols 1 box font ',10'\n"
+                  "set multiplot layout 1,{} title '{}'\n"
+                  "{}"
+                  "unset multiplot\n",
+                  dat(xlo), dat(xhi), n_panels,
+                  fmt::format("δ = {:.4g}, X_S = {:.4g}, N = {}, {}, {} seed(s)", c.delta, c.xs,
+                              c.total(), study.contact, study.seeds.size()),
+                  panels);
   return fig;
 }
 
@@ -302,7 +298,9 @@ std::string line_section(const ConvergenceLine& l) {
 }
 
 std::string report_md(const std::string& record, const ConvergenceStudy& study,
-                      const ConvergenceAnalysis& a, const ConvergenceOptions& opt) {
+                      const ConvergenceAnalysis& a, const ConvergenceOptions& opt,
+                      FigureFormat format) {
+  const std::string picture = picture_name("rate", format);
   const Composition& c = study.composition;
   std::string s = std::string(convergence_report_marker) + "\n";
   s += fmt::format("# Strain-rate convergence: delta = {:.4g}, X_S = {:.4g}, N = {}\n\n", c.delta,
@@ -345,7 +343,8 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
 
   s += count_trends_markdown(a.counts);
 
-  s += "## Figure\n\n![phi_J against the strain rate](rate.png)\n\n"
+  s += "## Figure\n\n![phi_J against the strain rate](" + picture +
+       ")\n\n"
        "Seed means of phi_J at each DEM rate with their standard deviations over the seeds "
        "(orange: paper damping, blue: overdamped; drawn 4 % either side of their rate so the "
        "bars do not overlap), the fit (solid: a power law or constant with an established "
@@ -388,8 +387,8 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
       opt.fit.max_extrapolation_steps);
   s += fmt::format("## Files\n\n- `{}`: every run (parameters, traces, states), the table, the "
                    "fits and the verdicts (h5dump, h5py).\n- `rate.dat`, `rate.gp`: the "
-                   "figure's data and script; `gnuplot rate.gp` here redraws `rate.png`.\n",
-                   record);
+                   "figure's data and script; `gnuplot rate.gp` here redraws `{}`.\n",
+                   record, picture);
   return s;
 }
 
@@ -415,11 +414,11 @@ std::vector<std::string> convergence_table(const ConvergenceAnalysis& a) {
 
 void write_convergence_report(const fs::path& folder, const std::string& record,
                               const ConvergenceStudy& study, const ConvergenceAnalysis& analysis,
-                              const ConvergenceOptions& options) {
+                              const ConvergenceOptions& options, FigureFormat format) {
   publish_report_folder(folder, [&](const fs::path& temp) {
-    const FigureFiles files = figure_files((temp / "rate.png").string());
+    const FigureFiles files = figure_files((temp / picture_name("rate", format)).string(), format);
     render_figure(rate_figure(study, analysis, files), files);
-    write_report_file(temp / "report.md", report_md(record, study, analysis, options));
+    write_report_file(temp / "report.md", report_md(record, study, analysis, options, format));
   });
 }
 

@@ -1,6 +1,7 @@
 #include "compare/crosscheck_report.hpp"
 
 #include "compare/dat_file.hpp"
+#include "compare/figure_style.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "packing/version.hpp"
@@ -111,7 +112,8 @@ std::string data_file(const Crosscheck& c) {
   return s;
 }
 
-Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crosscheck& c) {
+Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crosscheck& c,
+                 FigureFormat format) {
   double dlo = c.points.front().delta, dhi = dlo, xlo = c.points.front().xs_requested, xhi = xlo;
   for (const CrosscheckPoint& p : c.points) {
     dlo = std::min(dlo, p.delta);
@@ -128,8 +130,8 @@ Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crossch
   auto panel = [&](int k) {
     const int value = k == 1 ? 10 : 12, err = k == 1 ? 20 : 21, mark = k == 1 ? 18 : 19;
     return fmt::format(
-        "set title '{{/Symbol D}}{{/Symbol f}}_{{J{}}} = A - B'\n"
-        "set ylabel '{{/Symbol D}}{{/Symbol f}}_{{J{}}}'\n"
+        "set title 'Δφ_{{J{}}} = A - B'\n"
+        "set ylabel 'Δφ_{{J{}}}'\n"
         "# The zero line (a curve, so autoscaling keeps it inside the padded range).\n"
         "plot 0 with lines lt -1 lw 1 notitle, \\\n"
         "     'crosscheck.dat' using 2:{}:1 with lines lw 1.2 lc palette notitle, \\\n"
@@ -141,35 +143,33 @@ Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crossch
   };
   Figure f;
   f.data = data_file(c);
-  f.script = fmt::format(
-      "# A - B of phi_J at the common grid points against X_S, coloured by delta; written by\n"
-      "# bijam compare. Restyle freely, then redraw with\n#   gnuplot delta_phi.gp\n"
-      "# run in this folder.\n"
-      "if (!exists(\"outfile\")) outfile = 'delta_phi.png'\n"
-      "set encoding utf8\n"
-      "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
-      "  set terminal pngcairo size {},650 enhanced font \"sans,12\"\n"
-      "}} else {{\n"
-      "  set terminal png size {},650\n"
-      "}}\n"
-      "set output outfile\n"
-      "set xlabel 'X_S'\n"
-      "set xrange [{}:{}]\n"
-      "set cbrange [{}:{}]\n"
-      "set cblabel '{{/Symbol d}}'\n"
-      "set palette defined (0 '#30123b', 1 '#4686fb', 2 '#1be5b5', 3 '#a4fc3c', 4 '#fbb938', "
-      "5 '#e4460a', 6 '#7a0403')\n"
-      "set xzeroaxis lt -1 lw 1\n"
+  const std::string picture = picture_name("delta_phi", format);
+  f.script =
+      fmt::format(
+          "# A - B of phi_J at the common grid points against X_S, coloured by delta; written "
+          "by\n# bijam compare. Restyle freely, then redraw with\n#   gnuplot delta_phi.gp\n"
+          "# run in this folder.\n"
+          "if (!exists(\"outfile\")) outfile = '{}'\n",
+          picture) +
+      terminal_lines(format, std::to_string(two ? 1400 : 800), "650") +
+      // Viridis without its last yellow, which lines and points on white hardly show.
+      sequential_palette(0.8) +
+      fmt::format("set output outfile\n"
+                  "set xlabel 'X_S'\n"
+                  "set xrange [{}:{}]\n"
+                  "set cbrange [{}:{}]\n"
+                  "set cblabel 'δ'\n"
+                  "set xzeroaxis lt -1 lw 1\n"
 
-      "set offsets 0, 0, graph 0.06, graph 0.06\n"
-      "set grid lc rgb '#d0d0d0'\n"
-      "set key below horizontal box\n"
-      "set multiplot layout 1,{} title 'A = {} ({}), B = {} ({})' noenhanced\n"
-      "{}{}"
-      "unset multiplot\n",
-      two ? 1400 : 800, two ? 1400 : 800, dat(xlo - pad), dat(xhi + pad), dat(dlo), dat(dhi),
-      two ? 2 : 1, quoted_text(side_name(a)), quoted_text(a.label), quoted_text(side_name(b)),
-      quoted_text(b.label), panel(1), two ? panel(2) : "");
+                  "set offsets 0, 0, graph 0.06, graph 0.06\n"
+                  "set grid lc rgb '#d0d0d0'\n"
+                  "set key below horizontal box\n"
+                  "set multiplot layout 1,{} title 'A = {} ({}), B = {} ({})' noenhanced\n"
+                  "{}{}"
+                  "unset multiplot\n",
+                  dat(xlo - pad), dat(xhi + pad), dat(dlo), dat(dhi), two ? 2 : 1,
+                  quoted_text(side_name(a)), quoted_text(a.label), quoted_text(side_name(b)),
+                  quoted_text(b.label), panel(1), two ? panel(2) : "");
   return f;
 }
 
@@ -192,7 +192,9 @@ std::string unshared_text(const Crosscheck& c) {
              : std::string();
 }
 
-std::string report_md(const CrosscheckSide& a, const CrosscheckSide& b, const Crosscheck& c) {
+std::string report_md(const CrosscheckSide& a, const CrosscheckSide& b, const Crosscheck& c,
+                      FigureFormat format) {
+  const std::string picture = picture_name("delta_phi", format);
   std::string s = std::string(crosscheck_report_marker) + "\n";
   s += fmt::format("# Cross-check: {} against {}\n\n", side_name(a), side_name(b));
   s += fmt::format("Written by bijam {} (`bijam compare`).\n\n", version);
@@ -211,7 +213,8 @@ std::string report_md(const CrosscheckSide& a, const CrosscheckSide& b, const Cr
                      p.delta, p.xs_requested, p.fn, p.n, p.a.runs, p.b.runs, p.a.two, p.b.two,
                      mean_cell(p.a.j1), mean_cell(p.b.j1), difference_cell(p.j1), mean_cell(p.a.j2),
                      mean_cell(p.b.j2), difference_cell(p.j2), counts_cell(p));
-  s += "\n## Figure\n\n![A - B against X_S](delta_phi.png)\n\n"
+  s += "\n## Figure\n\n![A - B against X_S](" + picture +
+       ")\n\n"
        "A - B of phi_J1 (and of phi_J2 where both files found a second transition) against "
        "the requested X_S, one line per size ratio (colour), with the difference's error; red "
        "circles: points where the transition counts differ (drawn at 0 where one side has no "
@@ -229,20 +232,22 @@ std::string report_md(const CrosscheckSide& a, const CrosscheckSide& b, const Cr
        "the other do not.\n\n";
   s += "## Files\n\n- `crosscheck.dat`: every common point (columns in its header), one block "
        "per size ratio.\n- `delta_phi.gp`: the figure's script; `gnuplot delta_phi.gp` here "
-       "redraws `delta_phi.png`.\n";
+       "redraws `" +
+       picture + "`.\n";
   return s;
 }
 
 } // namespace
 
 void write_crosscheck_report(const fs::path& folder, const CrosscheckSide& a,
-                             const CrosscheckSide& b, const Crosscheck& c) {
+                             const CrosscheckSide& b, const Crosscheck& c, FigureFormat format) {
   publish_report_folder(folder, [&](const fs::path& temp) {
-    const FigureFiles files = figure_files((temp / "delta_phi.png").string());
+    const FigureFiles files =
+        figure_files((temp / picture_name("delta_phi", format)).string(), format);
     FigureFiles named = files;
     named.data = (temp / "crosscheck.dat").string();
-    render_figure(figure_of(a, b, c), named);
-    write_report_file(temp / "report.md", report_md(a, b, c));
+    render_figure(figure_of(a, b, c, format), named);
+    write_report_file(temp / "report.md", report_md(a, b, c, format));
   });
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "compare/diagram_analysis.hpp"
+#include "compare/figure_style.hpp"
 
 #include <map>
 #include <string>
@@ -11,15 +12,16 @@
 namespace bijam::diagram {
 
 struct DiagramFigure {
-  std::string script, png, title, caption;
+  std::string script, picture, title, caption;
 };
 
-// In the order report.md shows them.
+// In the order report.md shows them, each picture named with the format's extension.
 // `backbone`: what the runs' n_L and n_S count (DiagramInput::backbone), for labels.
-std::vector<DiagramFigure> figures(const std::string& backbone);
+std::vector<DiagramFigure> figures(const std::string& backbone, FigureFormat format);
 
-// File name -> text of every .dat and .gp file the figures' scripts read.
-std::map<std::string, std::string> figure_files(const DiagramInput& input,
-                                                const DiagramAnalysis& a);
+// File name -> text of every .dat and .gp file the figures' scripts read; common.gp
+// selects the terminal of `format`.
+std::map<std::string, std::string> figure_files(const DiagramInput& input, const DiagramAnalysis& a,
+                                                FigureFormat format);
 
 } // namespace bijam::diagram

@@ -62,20 +62,21 @@ std::string check_gnuplot(const std::string& gnuplot, const fs::path& dir) {
   return first_lines(r.output, 1);
 }
 
-void render(const std::string& gnuplot, const fs::path& dir, const DiagramFigure& f) {
+void render(const std::string& gnuplot, const fs::path& dir, const DiagramFigure& f,
+            FigureFormat format) {
   const ProcessRun r = run_process({gnuplot, f.script}, dir.string());
   if (!r.started || r.status != 0)
     throw InputError(fmt::format("gnuplot failed on {} (exit status {}): {}", f.script, r.status,
                                  first_lines(r.output, 3)));
-  const fs::path png = dir / f.png;
+  const fs::path picture = dir / f.picture;
   std::error_code ec;
-  if (!fs::exists(png) || fs::file_size(png, ec) == 0)
-    throw InputError(fmt::format("gnuplot ran {} but wrote no {}: {}", f.script, f.png,
+  if (!fs::exists(picture) || fs::file_size(picture, ec) == 0)
+    throw InputError(fmt::format("gnuplot ran {} but wrote no {}: {}", f.script, f.picture,
                                  first_lines(r.output, 3)));
-  if (!is_complete_png(png.string()))
+  if (!is_complete_picture(picture.string(), format))
     throw WriteError(fmt::format("cannot write the report's {}: gnuplot's picture was cut short "
                                  "(no space left?); no report was written",
-                                 f.png));
+                                 f.picture));
 }
 
 // --- report.md ----------------------------------------------------------------------
@@ -253,8 +254,8 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
        "phi_J near (delta, X_S) = (0.8, 0.4) and (0.35, 0.05), and phi_mono ~ 0.81, hence a "
        "Furnas crossing at 0.16.\n\n";
   s += "## Figures\n\n";
-  for (const DiagramFigure& f : figures(in.backbone))
-    s += fmt::format("### {}\n\n![{}]({})\n\n{} Script: `{}`.\n\n", f.title, f.title, f.png,
+  for (const DiagramFigure& f : figures(in.backbone, opt.format))
+    s += fmt::format("### {}\n\n![{}]({})\n\n{} Script: `{}`.\n\n", f.title, f.title, f.picture,
                      f.caption, f.script);
 
   s += "## phi_J against the number fraction f_n\n\n";
@@ -302,8 +303,9 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
        "interpolated surfaces on the lattice; `slices.dat`: phi_J1 along X_S per size ratio; "
        "`iso.dat`, `iso_labels.dat`: N_S/N_L lines; `furnas.dat`: the Furnas limits; "
        "`features.dat`: minima and maximum; `values.gp`: the numbers the scripts use.\n"
-       "- Each `*.gp` renders the PNG of the same name: `cd` here and run `gnuplot "
-       "fig1c_map.gp` after editing it (`common.gp` holds the terminal and palette).\n";
+       "- Each `*.gp` renders the picture of the same name: `cd` here and run `gnuplot "
+       "fig1c_map.gp` after editing it (`common.gp` holds the terminal, the format and the "
+       "palette).\n";
   return s;
 }
 
@@ -327,11 +329,11 @@ DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOpti
   publish_report_folder(target, [&](const fs::path& temp) {
     const std::string gnuplot_version = check_gnuplot(options.gnuplot, temp);
 
-    for (const auto& [name, text] : figure_files(input, a))
+    for (const auto& [name, text] : figure_files(input, a, options.format))
       write_report_file(temp / name, text);
-    for (const DiagramFigure& f : figures(input.backbone)) {
-      render(options.gnuplot, temp, f);
-      summary.figures.push_back(f.png);
+    for (const DiagramFigure& f : figures(input.backbone, options.format)) {
+      render(options.gnuplot, temp, f, options.format);
+      summary.figures.push_back(f.picture);
     }
     write_report_file(temp / "report.md", report_md(input, options, a, summary, gnuplot_version));
   });

@@ -2,6 +2,7 @@
 
 #include "compare/definition_sensitivity.hpp"
 #include "compare/diagram_features.hpp"
+#include "compare/figure_style.hpp"
 #include "compare/paper_claims.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/table_average.hpp"
@@ -35,12 +36,13 @@ struct DiagramOptions {
   std::optional<double> phi_mono;  // Furnas' phi_J of one species; from the data if absent
   std::string gnuplot = "gnuplot"; // the program that renders the figures
   std::size_t resolution = 201;    // lattice points per axis of the interpolated surface
+  FigureFormat format = FigureFormat::Png;
 };
 
 // The figures and the numbers, for the caller to tell the user.
 struct DiagramSummary {
   std::string folder;
-  std::vector<std::string> figures; // PNG file names inside the folder
+  std::vector<std::string> figures; // the pictures' file names inside the folder
   std::string interpolation;        // "bicubic" or "bilinear"
   EmergingPoint emerging;
   std::vector<std::string> lines; // one-line findings for the terminal
@@ -52,8 +54,8 @@ struct DiagramSummary {
 };
 
 // Writes OUTPUT/ with report.md, the data files (.dat), the gnuplot scripts (.gp) and
-// the PNGs they render. Everything is built in a hidden sibling folder and renamed into
-// place only when every figure rendered, so a failure leaves no report (and an earlier
+// the pictures they render (options.format). Everything is built in a hidden sibling folder and
+// renamed into place only when every figure rendered, so a failure leaves no report (and an earlier
 // report at OUTPUT intact). OUTPUT may be a previous diagram report, which is replaced,
 // or absent; anything else there is refused. Throws InputError for a grid a diagram
 // cannot be drawn from, a --phi-mono outside (0, 1), or gnuplot missing or failing.

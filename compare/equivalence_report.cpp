@@ -1,5 +1,6 @@
 #include "compare/equivalence_report.hpp"
 
+#include "compare/figure_style.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "packing/version.hpp"
@@ -152,7 +153,7 @@ std::string data_file(const Equivalence& e) {
   return s;
 }
 
-Figure maps_figure(const Equivalence& e) {
+Figure maps_figure(const Equivalence& e, FigureFormat format) {
   double lim = 0.002;
   for (const EquivalencePoint& p : e.points) {
     if (p.overdamped && p.overdamped->j1.present)
@@ -164,46 +165,44 @@ Figure maps_figure(const Equivalence& e) {
     return fmt::format(
         "set title '{}'\n"
         "plot 'maps.dat' using 2:1:{} with points pt 5 ps 3.2 lc palette notitle, \\\n"
+        // Outlined: a difference near 0 is near white, the background's colour.
+        "     '' using 2:(${} == ${} ? $1 : NaN) with points pt 4 ps 3.2 lw 0.5 lc rgb 'gray50' "
+        "notitle, \\\n"
         "     '' using 2:(${} > 0 ? $1 : NaN) with points pt 6 ps 4 lw 2 lc rgb 'black' "
         "title 'transition count differs at some seed'\n",
-        title, value, mismatch);
+        title, value, value, value, mismatch);
   };
   Figure f;
   f.data = data_file(e);
-  f.script = fmt::format(
-      "# DEM - FIRE of phi_J1 over the grid, written by bijam equivalence. Restyle freely,\n"
-      "# then redraw with `gnuplot maps.gp` run in this folder.\n"
-      "if (!exists(\"outfile\")) outfile = 'maps.png'\n"
-      "set encoding utf8\n"
-      "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
-      "  set terminal pngcairo size {},600 enhanced font \"sans,12\"\n"
-      "}} else {{\n"
-      "  set terminal png size {},600\n"
-      "}}\n"
-      "set output outfile\n"
-      "set xlabel 'X_S (requested)'\n"
-      "set ylabel '{{/Symbol d}} = r_S / r_L'\n"
-      "set xrange [-0.05:1.0]\n"
-      "set yrange [0:1.0]\n"
-      "set cbrange [{}:{}]\n"
-      // The colour's meaning goes in the titles: a cblabel beside each colour box
-      // runs into the next panel or over the box's tick labels.
-      "unset cblabel\n"
-      "set rmargin 10\n"
-      "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\n"
-      "set grid lc rgb '#d0d0d0'\n"
-      "set key below\n"
-      "set multiplot layout 1,{}\n"
-      "{}{}"
-      "unset multiplot\n",
-      e.has_paper ? 1400 : 760, e.has_paper ? 1400 : 760, dat(-lim), dat(lim), e.has_paper ? 2 : 1,
-      panel("{/Symbol D}{/Symbol f}_{J1} = overdamped DEM - FIRE", 3, 7),
-      e.has_paper ? panel("{/Symbol D}{/Symbol f}_{J1} = paper-damped DEM - FIRE", 5, 8)
-                  : std::string());
+  f.script =
+      fmt::format("# DEM - FIRE of phi_J1 over the grid, written by bijam equivalence. Restyle "
+                  "freely,\n# then redraw with `gnuplot maps.gp` run in this folder.\n"
+                  "if (!exists(\"outfile\")) outfile = '{}'\n",
+                  picture_name("maps", format)) +
+      terminal_lines(format, std::to_string(e.has_paper ? 1400 : 760), "600") +
+      diverging_palette() +
+      fmt::format("set output outfile\n"
+                  "set xlabel 'X_S (requested)'\n"
+                  "set ylabel 'δ = r_S / r_L'\n"
+                  "set xrange [-0.05:1.0]\n"
+                  "set yrange [0:1.0]\n"
+                  "set cbrange [{}:{}]\n"
+                  // The colour's meaning goes in the titles: a cblabel beside each colour box
+                  // runs into the next panel or over the box's tick labels.
+                  "unset cblabel\n"
+                  "set rmargin 10\n"
+                  "set grid lc rgb '#d0d0d0'\n"
+                  "set key below\n"
+                  "set multiplot layout 1,{}\n"
+                  "{}{}"
+                  "unset multiplot\n",
+                  dat(-lim), dat(lim), e.has_paper ? 2 : 1,
+                  panel("Δφ_{J1} = overdamped DEM - FIRE", 3, 7),
+                  e.has_paper ? panel("Δφ_{J1} = paper-damped DEM - FIRE", 5, 8) : std::string());
   return f;
 }
 
-std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
+std::string report_md(const EquivalenceSources& src, const Equivalence& e, FigureFormat format) {
   const EquivalenceOptions& o = e.options;
   std::string s = std::string(equivalence_report_marker) + "\n";
   s += "# Slow DEM against energy minimisation: the equivalence map\n\n";
@@ -218,7 +217,7 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
   s += regime_lines("overdamped DEM", e.overdamped, o, true);
   if (e.has_paper)
     s += regime_lines("paper-damped DEM", e.paper, o, false);
-  s += "\n![DEM - FIRE of phi_J1 over the grid](maps.png)\n\n";
+  s += "\n![DEM - FIRE of phi_J1 over the grid](" + picture_name("maps", format) + ")\n\n";
   s += "## Every grid point\n\n";
   s += fmt::format("Counts: seeds with two transitions / finished seeds, for FIRE · overdamped "
                    "DEM · paper DEM. Differences of phi_J1 ± the {} standard error the verdict "
@@ -283,11 +282,11 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e) {
 } // namespace
 
 void write_equivalence_report(const fs::path& folder, const EquivalenceSources& src,
-                              const Equivalence& e) {
+                              const Equivalence& e, FigureFormat format) {
   publish_report_folder(folder, [&](const fs::path& temp) {
-    FigureFiles files = figure_files((temp / "maps.png").string());
-    render_figure(maps_figure(e), files);
-    write_report_file(temp / "report.md", report_md(src, e));
+    FigureFiles files = figure_files((temp / picture_name("maps", format)).string(), format);
+    render_figure(maps_figure(e, format), files);
+    write_report_file(temp / "report.md", report_md(src, e, format));
   });
 }
 

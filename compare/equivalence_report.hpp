@@ -2,6 +2,7 @@
 
 #include "compare/crosscheck.hpp"
 #include "compare/equivalence.hpp"
+#include "compare/figure_style.hpp"
 
 #include <filesystem>
 #include <string>
@@ -20,11 +21,11 @@ struct EquivalenceSources {
 
 // report.md (sources, the overall verdicts, a row per grid point with both
 // differences and the transition counts, the points that disagree with their likely
-// cause, the method), maps.dat and maps.gp / maps.png (DEM - FIRE of phi_J1 over
-// (X_S, delta) for each regime, count disagreements circled). `folder` must have
-// passed check_report_folder; it appears whole or not at all.
+// cause, the method), maps.dat and maps.gp / maps.png, .pdf or .svg (`format`; DEM -
+// FIRE of phi_J1 over (X_S, delta) for each regime, count disagreements circled).
+// `folder` must have passed check_report_folder; it appears whole or not at all.
 void write_equivalence_report(const std::filesystem::path& folder, const EquivalenceSources& s,
-                              const Equivalence& e);
+                              const Equivalence& e, FigureFormat format = FigureFormat::Png);
 
 // A few lines for the terminal.
 std::vector<std::string> equivalence_summary(const Equivalence& e);

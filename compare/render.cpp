@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -79,54 +80,118 @@ std::string real(double x) {
 
 } // namespace
 
-bool is_complete_png(const std::string& path) {
+namespace {
+
+std::string head_of(const std::string& path, std::size_t bytes) {
   std::ifstream in(path, std::ios::binary);
-  char sig[8] = {};
-  in.read(sig, 8);
-  if (in.gcount() != 8 || std::memcmp(sig, "\x89PNG\r\n\x1a\n", 8) != 0)
-    return false;
-  // A PNG ends with its empty IEND chunk (length 0, type, CRC); a picture cut short by a full
-  // disk does not.
-  static const char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', '\x42', '\x60', '\x82'};
-  char tail[12] = {};
-  in.seekg(-12, std::ios::end);
-  in.read(tail, 12);
-  return in.gcount() == 12 && std::memcmp(tail, iend, 12) == 0;
+  std::string s(bytes, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(bytes));
+  s.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return s;
 }
 
-// The opening every script shares: where the picture goes (a variable, so bijam
-// can point it at a temporary name), and pngcairo where this gnuplot has it.
+std::string tail_of(const std::string& path, std::size_t bytes) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  if (size <= 0)
+    return {};
+  const std::streamoff from =
+      std::max<std::streamoff>(0, size - static_cast<std::streamoff>(bytes));
+  in.seekg(from);
+  std::string s(static_cast<std::size_t>(size - from), '\0');
+  in.read(s.data(), static_cast<std::streamsize>(s.size()));
+  s.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return s;
+}
+
+} // namespace
+
+bool is_complete_picture(const std::string& path, FigureFormat format) {
+  // Each format's closing mark is what a picture cut short by a full disk lacks.
+  switch (format) {
+  case FigureFormat::Png: {
+    static const char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', '\x42', '\x60', '\x82'};
+    const std::string tail = tail_of(path, 12);
+    return head_of(path, 8) == std::string("\x89PNG\r\n\x1a\n", 8) && tail.size() == 12 &&
+           std::memcmp(tail.data(), iend, 12) == 0;
+  }
+  case FigureFormat::Pdf:
+    return head_of(path, 5) == "%PDF-" && tail_of(path, 1024).find("%%EOF") != std::string::npos;
+  case FigureFormat::Svg: {
+    const std::string head = head_of(path, 5);
+    return (head == "<?xml" || head.rfind("<svg", 0) == 0) &&
+           tail_of(path, 256).find("</svg>") != std::string::npos;
+  }
+  }
+  return false;
+}
+
+bool is_bijam_picture(const std::string& path, FigureFormat format) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || !is_complete_picture(path, format))
+    return false;
+  const std::string script = fs::path(path).replace_extension(".gp").string();
+  return head_of(script, 512).find("\n# Written by bijam") != std::string::npos;
+}
+
+std::string enhanced_literal(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (std::strchr("\\^_@&~{}", c))
+      out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 std::string script_head(const FigureFiles& files, const std::string& what, int width, int height) {
   return fmt::format("# {}\n"
                      "# Written by bijam with its data in {}; restyle freely, then redraw with\n"
                      "#   gnuplot {}\n"
                      "# run in this folder.\n"
-                     "if (!exists(\"outfile\")) outfile = {}\n"
-                     "set encoding utf8\n"
-                     "if (strstrt(GPVAL_TERMINALS, \" pngcairo \") > 0) {{\n"
-                     "  set terminal pngcairo size {},{} enhanced font \"sans,12\"\n"
-                     "}} else {{\n"
-                     "  set terminal png size {},{}\n"
-                     "}}\n"
-                     "set output outfile\n",
+                     "if (!exists(\"outfile\")) outfile = {}\n",
                      comment(what), base_name(files.data), base_name(files.script),
-                     single_quoted(base_name(files.picture)), width, height, width, height);
+                     single_quoted(base_name(files.picture))) +
+         terminal_lines(files.format, std::to_string(width), std::to_string(height)) +
+         "set output outfile\n";
 }
 
-FigureFiles figure_files(const std::string& picture) {
+FigureFiles figure_files(const std::string& picture, FigureFormat format) {
   const fs::path p(picture);
-  if (p.extension() != ".png" || p.stem().empty())
-    throw InputError(fmt::format("the picture '{}' must be a .png file name (its data and gnuplot "
+  if (p.extension() != figure_extension(format) || p.stem().empty())
+    throw InputError(fmt::format("the picture '{}' must be a {} file name (its data and gnuplot "
                                  "script are written beside it as .dat and .gp)",
-                                 picture));
+                                 picture, figure_extension(format)));
   FigureFiles f;
+  f.format = format;
   f.picture = picture;
   f.data = fs::path(p).replace_extension(".dat").string();
   f.script = fs::path(p).replace_extension(".gp").string();
   return f;
 }
 
-Figure state_figure(const FullState& state, const FigureFiles& files, const std::string& title) {
+namespace {
+
+// The script's `set title`: the markup where there is one, else the plain text as it is.
+std::string title_line(const FigureTitle& title) {
+  return title.markup.empty() ? fmt::format("set title {} noenhanced\n", double_quoted(title.plain))
+                              : fmt::format("set title {}\n", double_quoted(title.markup));
+}
+
+// The legend's heading: what the colours are, and what the title's n_L and n_S count.
+std::string colour_rule_text(const std::string& backbone_rule) {
+  if (backbone_rule == backbone_rule_names.name(BackboneRule::Paper))
+    return "colour: contacts Z of each disk, the paper's classes (Fig. 3), which its n_L, "
+           "n_S count";
+  const std::string rule = backbone_rule.empty() ? std::string("unrecorded") : backbone_rule;
+  return "colour: contacts Z of each disk, the paper's classes (Fig. 3); n_L, n_S count the " +
+         enhanced_literal(rule) + " backbone";
+}
+
+} // namespace
+
+Figure state_figure(const FullState& state, const FigureFiles& files, const FigureTitle& title,
+                    const std::string& backbone_rule) {
   const Packing& p = state.packing;
   const std::size_t n = p.size();
   if (state.z.size() != n)
@@ -135,11 +200,12 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
 
   Figure fig;
   std::string& d = fig.data;
-  d += fmt::format("# {}\n", comment(title));
+  d += fmt::format("# {}\n", comment(title.plain));
   d += fmt::format("# box side L = {} (d_L = 1); a disk crossing an edge is repeated on the other "
                    "side\n",
                    number(box));
-  d += "# x y r class (0 rattler Z < 3, 1 marginal Z = 3, 2 backbone Z >= 4) Z disk\n";
+  d += "# x y r class Z disk; class by the disk's contacts Z, as in the paper's Fig. 3, whatever\n"
+       "# rule chose the run's backbone: 0 Z < 3, 1 Z = 3, 2 Z >= 4\n";
   std::size_t counts[3] = {0, 0, 0}, n_small = 0;
   for (int block = 0; block < 2; ++block) {
     const Species want = block == 0 ? Species::Large : Species::Small;
@@ -166,7 +232,7 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
   }
 
   std::string& s = fig.script;
-  s = script_head(files, title, 1000, 1100);
+  s = script_head(files, title.plain, 1000, 1100);
   const std::string data = single_quoted(base_name(files.data));
   s += fmt::format("L = {}\n", real(box));
   // Gnuplot drops a circle whose centre lies outside the plotted range, so the
@@ -181,7 +247,7 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
        "my(i) = i < 2 ? L / 2 : (i == 2 ? -m / 2 : L + m / 2)\n"
        "mw(i) = i < 2 ? m / 2 : L / 2 + m\n"
        "mh(i) = i < 2 ? L / 2 + m : m / 2\n";
-  s += fmt::format("set title {} noenhanced\n", double_quoted(title));
+  s += title_line(title);
   s += "set size ratio -1\n"
        "set xrange [-m:L + m]\nset yrange [-m:L + m]\n"
        "unset border\n"
@@ -190,14 +256,17 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
        "set xtics axis nomirror 0, 1, L\nset ytics axis nomirror 0, 1, L\n"
        // In the margin, in front of the masks that would hide an axis label.
        "set label \"x / d_L\" at L / 2, -0.7 * m center front\n"
-       "set label \"y / d_L\" at -0.7 * m, L / 2 center rotate by 90 front\n"
-       "set key outside below center horizontal maxrows 3 spacing 1.5\n";
+       "set label \"y / d_L\" at -0.7 * m, L / 2 center rotate by 90 front\n";
+  s += fmt::format("set key outside below center horizontal maxrows 2 spacing 1.5 title {}\n",
+                   double_quoted(colour_rule_text(backbone_rule)));
+  // Small disks have an outline too: at delta near 0.4 a small disk of a large one's
+  // colour touching it would otherwise merge into it.
   s += fmt::format("plot {} index 0 using 1:2:3:(colour($4)) with circles lc rgb variable "
                    "lw 1.2 fs solid 1.0 border lc rgb outline notitle, \\\n",
                    data);
   if (n_small > 0)
     s += fmt::format("     {} index 1 using 1:2:3:(colour($4)) with circles lc rgb variable "
-                     "fs solid 1.0 noborder notitle, \\\n",
+                     "lw 0.6 fs solid 1.0 border lc rgb outline notitle, \\\n",
                      data);
   s += "     [i=0:3:1] '+' using (mx(i)):(my(i)):(mw(i)):(mh(i)) with boxxyerror fs solid 1.0 "
        "noborder lc rgb 'white' notitle, \\\n";
@@ -213,21 +282,21 @@ Figure state_figure(const FullState& state, const FigureFiles& files, const std:
                    "\\\n",
                    counts[0]);
   s += fmt::format("     NaN with points pt 6 ps 3.5 lw 2 lc rgb outline title \"large ({}): "
-                   "dark outline\"",
+                   "thick outline\"",
                    n - n_small);
   if (n_small > 0)
-    s += fmt::format(", \\\n     NaN with points pt 7 ps 2 lc rgb 0x909090 title \"small ({}): "
-                     "no outline\"",
+    s += fmt::format(", \\\n     NaN with points pt 6 ps 2 lw 0.8 lc rgb outline title \"small "
+                     "({}): thin outline\"",
                      n_small);
   s += "\n";
   return fig;
 }
 
 Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_all,
-                        const std::string& title) {
+                        const FigureTitle& title) {
   Figure fig;
   std::string& d = fig.data;
-  d += fmt::format("# {}\n", comment(title));
+  d += fmt::format("# {}\n", comment(title.plain));
   d += "# one block per branch, in phi order; n_L = N_L^c / N_L, n_S = N_S^c / N_S,\n"
        "# n_L_of_all = N_L^c / N, n_S_of_all = N_S^c / N\n";
   struct Block {
@@ -236,6 +305,9 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
     std::size_t states;
   };
   std::vector<Block> blocks;
+  // The phi range of the states with a rigid cluster: below it every fraction is 0.
+  double phi_rigid = std::numeric_limits<double>::infinity();
+  double phi_max = -std::numeric_limits<double>::infinity();
   for (const Trace& t : run.traces) {
     if (t.states.empty())
       continue;
@@ -248,6 +320,11 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
     d += fmt::format("# block {}: {}\n# phi n_L n_S n_L_of_all n_S_of_all P "
                      "E Z\n",
                      blocks.size(), t.branch);
+    for (const StateObservables* st : states) {
+      phi_max = std::max(phi_max, st->phi);
+      if (st->n_large > 0.0 || st->n_small > 0.0)
+        phi_rigid = std::min(phi_rigid, st->phi);
+    }
     for (const StateObservables* st : states)
       d += fmt::format("{} {} {} {} {} {} {} {}\n", number(st->phi), number(st->n_large),
                        number(st->n_small), number(st->n_large_of_all), number(st->n_small_of_all),
@@ -259,29 +336,49 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
     throw InputError("the run holds no trace states to draw");
 
   std::string& s = fig.script;
-  s = script_head(files, title, 1000, 700);
-  s += fmt::format("set title {} noenhanced\n", double_quoted(title));
+  s = script_head(files, title.plain, 1000, 700);
+  s += title_line(title);
   s += fmt::format("# columns: 2, 3 per species; 4, 5 over all N\n"
                    "cL = {}; cS = {}\n",
                    of_all ? 4 : 2, of_all ? 5 : 3);
-  s += "set xlabel \"φ\"\n";
   const ParameterValue* rule = run.parameters.find("backbone_rule");
   const bool paper =
       rule && std::holds_alternative<std::string>(*rule) && std::get<std::string>(*rule) == "paper";
   const char* backbone = paper ? "backbone (Z ≥ 4)" : "rigid cluster (pruned: Z < 3 removed)";
+  const Transitions& tr = run.transitions;
+  if (tr.count > 0)
+    phi_rigid = std::min(phi_rigid, tr.phi_j1);
+  if (std::isfinite(phi_rigid) && phi_max > phi_rigid) {
+    // Most of a compression branch has no rigid cluster: a flat zero that would take
+    // most of the width. The axis starts a little below the first rigid state.
+    const double margin = std::max(0.1 * (phi_max - phi_rigid), 0.002);
+    s += fmt::format("# The phi axis starts just below the first state with a rigid cluster; "
+                     "`set autoscale xfix`\n# shows every state.\n"
+                     "set xrange [{}:{}]\n",
+                     real(phi_rigid - margin), real(phi_max + 0.02 * (phi_max - phi_rigid)));
+    s += fmt::format("set xlabel \"φ   (below φ = {:.4f} no disk is in the {}: n_L = n_S = "
+                     "0)\"\n",
+                     phi_rigid, paper ? "backbone" : "rigid cluster");
+  } else {
+    s += "set autoscale xfix\nset xlabel \"φ\"\n";
+  }
   s += of_all ? fmt::format("set ylabel \"fraction in the {}, over N\"\n", backbone)
               : fmt::format("set ylabel \"fraction of each species in the {}\"\n", backbone);
-  s += "set autoscale xfix\nset yrange [-0.02:1.02]\nset key left top box opaque\nset grid\n";
-  const Transitions& tr = run.transitions;
+  // The key below the axes: inside, wherever it went, it would cover a rise at some
+  // transition.
+  s += "set yrange [-0.02:1.02]\nset key outside below center horizontal maxcols 2 box\nset "
+       "grid\n";
+  // phi_J1 labelled on the left of its line and phi_J2 on the right of its own: close
+  // transitions never put one label over the other.
   if (tr.count > 0) {
     s += fmt::format("phiJ1 = {}\n", real(tr.phi_j1));
     s += "set arrow from phiJ1, graph 0 to phiJ1, graph 1 nohead dt 2 lw 1.5 lc rgb 'black'\n"
-         "set label \"φ_{J1}\" at phiJ1, graph 1.03 center\n";
+         "set label \"φ_{J1}\" at phiJ1, graph 1.03 right offset -0.3, 0\n";
   }
   if (tr.phi_j2) {
     s += fmt::format("phiJ2 = {}\n", real(*tr.phi_j2));
     s += "set arrow from phiJ2, graph 0 to phiJ2, graph 1 nohead dt 2 lw 1.5 lc rgb 'gray30'\n"
-         "set label \"φ_{J2}\" at phiJ2, graph 1.03 center\n";
+         "set label \"φ_{J2}\" at phiJ2, graph 1.03 left offset 0.3, 0\n";
   }
   // The threshold is a line on this plot only for the normalisation it applies to.
   const ParameterValue* ns = run.parameters.find("ns_threshold");
@@ -292,8 +389,10 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
     s += fmt::format("nSstar = {}\n", real(std::get<double>(*ns)));
     s += "set arrow from graph 0, first nSstar to graph 1, first nSstar nohead dt 3 lc rgb "
          "'gray50'\n"
-         "set label \"n_S^* = \" . sprintf(\"%g\", nSstar) at graph 0.01, first nSstar left offset "
-         "0, 0.7\n";
+         // At the right end, where the fractions have long passed it: at the left the
+         // label would sit on the rise through the transitions.
+         "set label \"n_S^* = \" . sprintf(\"%g\", nSstar) at graph 0.99, first nSstar right "
+         "offset 0, 0.7\n";
   }
   const std::string data = single_quoted(base_name(files.data));
   std::vector<std::string> clauses;
@@ -369,9 +468,9 @@ void render_figure(const Figure& figure, const FigureFiles& files) {
       }
       std::error_code ec;
       if (!fs::is_regular_file(tmp, ec) || fs::file_size(tmp, ec) == 0)
-        throw std::runtime_error(
-            fmt::format("gnuplot exited 0 but left no PNG for {}", files.picture));
-      if (!is_complete_png(tmp))
+        throw std::runtime_error(fmt::format("gnuplot exited 0 but left no {} for {}",
+                                             figure_format_label(files.format), files.picture));
+      if (!is_complete_picture(tmp, files.format))
         throw WriteError(fmt::format("cannot write '{}': gnuplot's picture was cut short (no "
                                      "space left?); nothing was written and any earlier '{}' is "
                                      "unchanged",

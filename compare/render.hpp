@@ -2,6 +2,7 @@
 
 #include "backbone/run_result.hpp"
 #include "backbone/state.hpp"
+#include "compare/figure_style.hpp"
 
 #include <string>
 
@@ -12,12 +13,23 @@ namespace bijam {
 
 // One figure's files: the picture and, next to it, its data and script.
 struct FigureFiles {
-  std::string picture; // NAME.png
+  std::string picture; // NAME.png, NAME.pdf or NAME.svg
   std::string data;    // NAME.dat
   std::string script;  // NAME.gp
+  FigureFormat format = FigureFormat::Png;
 };
-// Throws InputError unless `picture` ends in .png.
-FigureFiles figure_files(const std::string& picture);
+// Throws InputError unless `picture` ends in the format's extension.
+FigureFiles figure_files(const std::string& picture, FigureFormat format = FigureFormat::Png);
+
+// A title as gnuplot's enhanced text draws it (X_S with its subscript), and as
+// plain text for the comments of the data and script.
+struct FigureTitle {
+  std::string plain;
+  std::string markup; // empty: the plain text is drawn as it is, with no markup
+};
+
+// Text that enhanced mode draws as it is written (a file name's underscores).
+std::string enhanced_literal(const std::string& text);
 
 // The texts of the data file and of the script of one figure.
 struct Figure {
@@ -26,34 +38,42 @@ struct Figure {
 };
 
 // Every disk to scale in the periodic box, a disk that crosses an edge drawn on
-// both sides; filled by its stored class as in the paper's Fig. 3 (cyan Z >= 4
-// backbone, blue Z = 3 marginal, red Z < 3 rattler), large disks with a dark
-// outline and small ones without.
-Figure state_figure(const FullState& state, const FigureFiles& files, const std::string& title);
+// both sides; filled by its contact number Z as in the paper's Fig. 3 (cyan Z >= 4,
+// blue Z = 3, red Z < 3), whatever rule chose the run's backbone (`backbone_rule`,
+// the run's parameter, named in the legend), large disks with a thick dark outline
+// and small ones with a thin one.
+Figure state_figure(const FullState& state, const FigureFiles& files, const FigureTitle& title,
+                    const std::string& backbone_rule);
 
 // n_L and n_S against phi along every trace of a run (decompression bold,
-// compression faint), phi_J1 and phi_J2 marked, as in the paper's Fig. S2.
-// of_all: the fractions over N (the paper's S2 normalisation) instead of per
-// species; the n_S* line is drawn where it applies to the fractions shown.
-// Throws InputError if the run holds no trace states.
+// compression faint), phi_J1 and phi_J2 marked, as in the paper's Fig. S2, the
+// phi axis on the states with a rigid cluster and the transitions (the flat zero
+// before them is left out). of_all: the fractions over N (the paper's S2
+// normalisation) instead of per species; the n_S* line is drawn where it applies to
+// the fractions shown. Throws InputError if the run holds no trace states.
 Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_all,
-                        const std::string& title);
+                        const FigureTitle& title);
 
 // The opening every script shares: a comment saying what it draws, where the
-// picture goes (a variable, so bijam can point it at a temporary name), and
-// pngcairo where this gnuplot has it.
+// picture goes (a variable, so bijam can point it at a temporary name), and the
+// terminal of files.format (figure_style.hpp).
 std::string script_head(const FigureFiles& files, const std::string& what, int width, int height);
 
 // The gnuplot executable on PATH, or empty.
 std::string find_gnuplot();
 
-// Whether path is a whole PNG: its signature and its closing IEND chunk.
-bool is_complete_png(const std::string& path);
+// Whether path is a whole picture of `format`: a PNG's signature and closing IEND
+// chunk, a PDF's header and %%EOF, an SVG's XML opening and closing </svg>.
+bool is_complete_picture(const std::string& path, FigureFormat format);
+
+// Whether path is a whole picture of `format` that a bijam script beside it
+// (NAME.gp) draws: a picture bijam may replace.
+bool is_bijam_picture(const std::string& path, FigureFormat format);
 
 // Throws InputError, before anything is written, if gnuplot is missing. Then
 // writes the data and the script (each under a temporary name renamed into
 // place), runs gnuplot in the picture's folder, requires exit status 0 and a
-// non-empty PNG, and renames that onto files.picture. If gnuplot fails, every
+// whole picture, and renames that onto files.picture. If gnuplot fails, every
 // file it was to produce is removed and std::runtime_error carries gnuplot's
 // last message line.
 void render_figure(const Figure& figure, const FigureFiles& files);

@@ -25,13 +25,15 @@ bool starts_with_marker(const fs::path& dir, const std::string& marker) {
   return in && std::getline(in, line) && line == marker;
 }
 
-// What a report writes: its Markdown, pictures, gnuplot scripts and data files, no folders.
+// What a report writes: its Markdown, pictures (in any --format), gnuplot scripts and data
+// files, no folders.
 bool report_kind_of_file(const fs::directory_entry& e) {
   std::error_code ec;
   if (!e.is_regular_file(ec) || e.is_symlink(ec))
     return false;
   const std::string ext = e.path().extension().string();
-  return ext == ".md" || ext == ".png" || ext == ".gp" || ext == ".dat";
+  return ext == ".md" || ext == ".png" || ext == ".pdf" || ext == ".svg" || ext == ".gp" ||
+         ext == ".dat";
 }
 
 } // namespace

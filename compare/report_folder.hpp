@@ -16,8 +16,8 @@ namespace bijam {
 // report is ever replaced. Its parent folder must exist (the rule of every output).
 std::filesystem::path check_report_folder(const std::string& output, const std::string& marker);
 
-// The entries of dir a report does not write (anything but regular .md, .png, .gp and .dat
-// files), sorted; and the refusal (InputError) when there are any.
+// The entries of dir a report does not write (anything but regular .md, .png, .pdf, .svg,
+// .gp and .dat files), sorted; and the refusal (InputError) when there are any.
 std::vector<std::string> foreign_files(const std::filesystem::path& dir);
 void refuse_foreign_files(const std::filesystem::path& dir, const std::string& output);
 

@@ -1,6 +1,7 @@
 #include "compare/scaling_report.hpp"
 
 #include "compare/dat_file.hpp"
+#include "compare/figure_style.hpp"
 #include "compare/render.hpp"
 #include "compare/report_folder.hpp"
 #include "packing/version.hpp"
@@ -22,12 +23,24 @@ std::string pm(double x, double e, int digits) {
                           : fmt::format("{:.{}f}", x, digits);
 }
 
-const char* colours[] = {"#1f5fbf", "#d0452f", "#2f9f4f", "#8f4fbf"};
+// One hue per protocol, from the shared set (figure_style.hpp).
+std::string protocol_colour(std::size_t j) {
+  const std::string all = distinct_colours();
+  std::size_t from = 0;
+  for (std::size_t k = 0; k < j % 4; ++k)
+    from = all.find(' ', from) + 1;
+  return all.substr(from, all.find(' ', from) - from);
+}
 
 std::string preamble(const FigureFiles& files, const std::string& what, int w, int h) {
+  // The phi - phi_J of the responses are log-spaced from a decade: a range stretched to
+  // the decades would put those points on the frame. The x range is the data's with a
+  // margin instead (the y range still reaches the decades beyond the data).
   return script_head(files, what, w, h) + "set datafile missing 'NaN'\n"
                                           "set grid front lc rgb '#c8c8c8'\n"
-                                          "set key top left box font ',10'\n";
+                                          "set key top left box font ',10'\n"
+                                          "set autoscale xfix\n"
+                                          "set offsets graph 0.03, graph 0.03, 0, 0\n";
 }
 
 std::vector<const TransitionScaling*> lines_of(const ScalingAnalysis& a, int k) {
@@ -39,8 +52,7 @@ std::vector<const TransitionScaling*> lines_of(const ScalingAnalysis& a, int k) 
 }
 
 std::string title_of(const ScalingStudy& s) {
-  return fmt::format("{{/Symbol d}} = {:.4g}, X_S = {:.4g} (f_n = {:.3g}), {}", s.delta, s.xs, s.fn,
-                     s.contact);
+  return fmt::format("δ = {:.4g}, X_S = {:.4g} (f_n = {:.3g}), {}", s.delta, s.xs, s.fn, s.contact);
 }
 
 // phi_J against x = N^(-1/(2 nu_fixed)): a straight line for the fixed-nu fit.
@@ -65,7 +77,7 @@ Figure size_figure(const ScalingStudy& study, const ScalingAnalysis& a, const Sc
           data += fmt::format("{} {} {} {}\n", r.n, dat(std::pow(double(r.n), -b)),
                               dat(r.stat.mean), dat(r.found > 1 ? r.stat.sem : 0.0));
       data += "\n\n";
-      const char* c = colours[j % 4];
+      const std::string c = protocol_colour(j);
       clauses.push_back(fmt::format("'{}' index {} using 2:3:4 with yerrorbars pt 7 ps 1.2 lc rgb "
                                     "'{}' title '{} (seed mean ± s.e.)'",
                                     fs::path(files.data).filename().string(), block, c,
@@ -75,23 +87,22 @@ Figure size_figure(const ScalingStudy& study, const ScalingAnalysis& a, const Sc
       if (l.fixed_nu.ok) {
         functions += fmt::format("fixed_{}(x) = {} - {} * x\n", tag, dat(l.fixed_nu.phi_inf),
                                  dat(l.fixed_nu.amplitude));
-        clauses.push_back(fmt::format(
-            "fixed_{}(x) with lines lw 2 lc rgb '{}' title '{{/Symbol n}} = {:g}: {{/Symbol "
-            "f}}_∞ = {:.4f} ± {:.4f}'",
-            tag, c, o.fixed_nu, l.fixed_nu.phi_inf, l.fixed_nu.phi_inf_error));
+        clauses.push_back(
+            fmt::format("fixed_{}(x) with lines lw 2 lc rgb '{}' title 'ν = {:g}: φ_∞ = {:.4f} "
+                        "± {:.4f}'",
+                        tag, c, o.fixed_nu, l.fixed_nu.phi_inf, l.fixed_nu.phi_inf_error));
       }
       if (l.free_nu.ok) {
         functions += fmt::format("free_{}(x) = {} - {} * x**({})\n", tag, dat(l.free_nu.phi_inf),
                                  dat(l.free_nu.amplitude), dat(0.5 / l.free_nu.nu / b));
-        clauses.push_back(fmt::format(
-            "free_{}(x) with lines lw 2 dt 2 lc rgb '{}' title '{{/Symbol n}} = {:.2f}: "
-            "{{/Symbol f}}_∞ = {:.4f} ± {:.4f}'",
-            tag, c, l.free_nu.nu, l.free_nu.phi_inf, l.free_nu.phi_inf_error));
+        clauses.push_back(
+            fmt::format("free_{}(x) with lines lw 2 dt 2 lc rgb '{}' title 'ν = {:.2f}: "
+                        "φ_∞ = {:.4f} ± {:.4f}'",
+                        tag, c, l.free_nu.nu, l.free_nu.phi_inf, l.free_nu.phi_inf_error));
       }
     }
     panels += functions;
-    panels += fmt::format("set title '{{/Symbol f}}_{{J{}}}'\nset ylabel '{{/Symbol f}}_{{J{}}}'\n",
-                          k, k);
+    panels += fmt::format("set title 'φ_{{J{}}}'\nset ylabel 'φ_{{J{}}}'\n", k, k);
     panels += "plot ";
     for (std::size_t j = 0; j < clauses.size(); ++j)
       panels += (j ? ", \\\n     " : "") + clauses[j];
@@ -106,7 +117,7 @@ Figure size_figure(const ScalingStudy& study, const ScalingAnalysis& a, const Sc
       preamble(files, "phi_J against N^(-1/(2 nu)), N -> infinity at x = 0", 700 * panel_count,
                650) +
       fmt::format("set xrange [0:{}]\nset samples 200\nset key below vertical maxcols 3 box\n"
-                  "set xlabel 'N^{{-1/(2{{/Symbol n}})}}, {{/Symbol n}} = {:g}  (N → ∞ at "
+                  "set xlabel 'N^{{-1/(2ν)}}, ν = {:g}  (N → ∞ at "
                   "0)'\nset multiplot layout 1,{} title '{}'\n{}unset multiplot\n",
                   dat(1.1 * xmax), o.fixed_nu, std::max(panel_count, 1), title_of(study), panels);
   return f;
@@ -169,7 +180,7 @@ Figure response_figure(const ScalingStudy& study, const ScalingAnalysis& a, int 
           }
         }
       }
-      const char* c = colours[j % 4];
+      const std::string c = protocol_colour(j);
       // An empty block would shift gnuplot's block numbering and empty a log axis.
       if (count > 0) {
         data += block_text + "\n\n";
@@ -209,13 +220,12 @@ Figure response_figure(const ScalingStudy& study, const ScalingAnalysis& a, int 
       preamble(files, fmt::format("the response above J{}, log-log", k), 650 * cols, 560 * rows) +
       fmt::format("set logscale xy\nset format x '10^{{%L}}'\nset format y '10^{{%L}}'\n"
                   "set xlabel '{}'\nset multiplot layout {},{} title '{}'\n{}unset multiplot\n",
-                  k == 1 ? "{/Symbol f} - {/Symbol f}_{J1}" : "{/Symbol f} - {/Symbol f}_{J2}",
-                  rows, cols, title_of(study), body);
+                  k == 1 ? "φ - φ_{J1}" : "φ - φ_{J2}", rows, cols, title_of(study), body);
   return f;
 }
 
 std::string report_md(const std::string& record, const ScalingStudy& study,
-                      const ScalingAnalysis& a, const ScalingOptions& o) {
+                      const ScalingAnalysis& a, const ScalingOptions& o, FigureFormat format) {
   std::string md = fmt::format("{}\n# Finite-size and critical scaling\n\n", scaling_report_marker);
   md += fmt::format("Mixture delta = {:.6g}, X_S = {:.6g} (f_n = {:.4g}), {} contacts; N = {}; "
                     "seeds {}; protocols {}. Record: `{}`. bijam {}.\n\n",
@@ -224,7 +234,8 @@ std::string report_md(const std::string& record, const ScalingStudy& study,
   md += fmt::format("Command: `{}`\n\n", study.command);
   md += fmt::format("{} runs, {} failed, {} not converged.\n\n", a.runs, a.failed, a.unconverged);
 
-  md += "## phi_J against N\n\n![phi_J against N^(-1/(2 nu))](size.png)\n\n";
+  md += "## phi_J against N\n\n![phi_J against N^(-1/(2 nu))](" + picture_name("size", format) +
+        ")\n\n";
   md += "| transition | protocol | N | found / runs | mean | std | s.e. |\n"
         "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const TransitionScaling& l : a.lines)
@@ -250,7 +261,8 @@ std::string report_md(const std::string& record, const ScalingStudy& study,
   md += "\n## Above the transitions\n\n";
   for (int k = 1; k <= 2; ++k)
     if (!lines_of(a, k).empty())
-      md += fmt::format("![response above J{0}](response_J{0}.png)\n\n", k);
+      md +=
+          fmt::format("![response above J{0}](response_J{0}{1})\n\n", k, figure_extension(format));
   md += "| transition | protocol | quantity | exponent (mean ± s.e. over runs) | std | runs | "
         "N ≥ | expected |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const TransitionScaling& l : a.lines)
@@ -319,18 +331,22 @@ std::vector<std::string> scaling_table(const ScalingAnalysis& a, const ScalingOp
 
 void write_scaling_report(const fs::path& folder, const std::string& record,
                           const ScalingStudy& study, const std::vector<ScalingRun>& runs,
-                          const ScalingAnalysis& analysis, const ScalingOptions& options) {
+                          const ScalingAnalysis& analysis, const ScalingOptions& options,
+                          FigureFormat format) {
+  const auto files_of = [&](const fs::path& temp, const std::string& stem) {
+    return figure_files((temp / picture_name(stem, format)).string(), format);
+  };
   publish_report_folder(folder, [&](const fs::path& temp) {
-    const FigureFiles size = figure_files((temp / "size.png").string());
+    const FigureFiles size = files_of(temp, "size");
     render_figure(size_figure(study, analysis, options, size), size);
     if (!lines_of(analysis, 1).empty()) {
-      const FigureFiles f = figure_files((temp / "response_J1.png").string());
+      const FigureFiles f = files_of(temp, "response_J1");
       render_figure(response_figure(study, analysis, 1, runs,
                                     {{"P", "P"}, {"Z", "Z_{backbone} - Z_{iso}"}}, options, f),
                     f);
     }
     if (!lines_of(analysis, 2).empty()) {
-      const FigureFiles f = figure_files((temp / "response_J2.png").string());
+      const FigureFiles f = files_of(temp, "response_J2");
       render_figure(response_figure(study, analysis, 2, runs,
                                     {{"P_excess", "P - P(J2)"},
                                      {"Z_excess", "Z_{backbone} - Z_{backbone}(J2)"},
@@ -339,7 +355,7 @@ void write_scaling_report(const fs::path& folder, const std::string& record,
                                     options, f),
                     f);
     }
-    write_report_file(temp / "report.md", report_md(record, study, analysis, options));
+    write_report_file(temp / "report.md", report_md(record, study, analysis, options, format));
   });
 }
 
