@@ -1,6 +1,7 @@
 #include "app/analyse_command.hpp"
 
 #include "app/analysis_summary_text.hpp"
+#include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "app/state_input.hpp"
 #include "backbone/packing_analysis.hpp"
@@ -117,7 +118,7 @@ AnalyseCommand::AnalyseCommand(CLI::App& parent) {
   contact_opt_ =
       command_->add_option("--contact", contact_,
                            "contact law the forces follow: " + ContactLaws::names_text() +
-                               " (default: a bijam state's own law, else hertz)");
+                               " (default: a bijam state's own law, else " + contact_ + ")");
   command_
       ->add_option("--backbone", rule_,
                    "rule of the stored class and the first column: pruned (the rigid "
@@ -135,8 +136,7 @@ AnalyseCommand::AnalyseCommand(CLI::App& parent) {
                                     "minimiser of --minimise: " +
                                         fmt::format("{}", fmt::join(minimiser_names(), ", ")))
                        ->capture_default_str();
-  command_->add_flag("--json", json_, "print one JSON object on stdout instead of the summary");
-  command_->add_flag("--quiet", quiet_, "print nothing but errors");
+  add_output_flags(*command_, output_flags_);
   command_->add_option("-o,--output", output_,
                        "an HDF5 analysis file to write (bijam render and bijam export read it)");
   add_force_flag(*command_, force_);
@@ -151,8 +151,6 @@ int AnalyseCommand::execute() const {
         fmt::format("--energy-threshold = {} must be a positive finite number", energy_threshold_));
   if (minimiser_opt_->count() && !minimise_)
     throw InputError("--minimiser applies with --minimise; add --minimise or leave it out");
-  if (json_ && quiet_)
-    throw InputError("--json and --quiet exclude each other; give one");
   if (minimise_)
     (void)make_minimiser(minimiser_); // an unknown name fails before any work
   if (!output_.empty())
@@ -169,6 +167,7 @@ int AnalyseCommand::execute() const {
   record.input = input_;
   record.input_format = in.format;
   record.contact = contact;
+  record.rule = rule_;
   record.length_scale = in.length_scale;
   AnalysedState read;
   read.name = "input";
@@ -190,7 +189,7 @@ int AnalyseCommand::execute() const {
   if (!output_.empty())
     write_analysis_file(output_, record);
 
-  if (json_) {
+  {
     nlohmann::ordered_json j;
     j["input"] = record.input;
     j["input_format"] = record.input_format;
@@ -202,12 +201,10 @@ int AnalyseCommand::execute() const {
     for (const AnalysedState& s : record.states)
       states[s.name] = summary_json(analysis_summary(s, contact));
     j["states"] = states;
-    std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-              << std::endl;
-  } else if (!quiet_) {
-    std::cout << analysis_summary_text(record);
-    if (!output_.empty())
-      std::cout << fmt::format("wrote {}\n", output_);
+    print_result(output_flags_,
+                 analysis_summary_text(record) +
+                     (output_.empty() ? "" : fmt::format("wrote {}\n", output_)),
+                 j);
   }
   return converged ? 0 : 3;
 }

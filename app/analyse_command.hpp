@@ -1,5 +1,11 @@
 #pragma once
 
+#include "app/output_flags.hpp"
+#include "backbone/run_request.hpp"
+#include "backbone/transitions.hpp"
+#include "fire/fire_backend.hpp"
+#include "packing/contact_law.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -21,10 +27,14 @@ private:
   CLI::Option* task_opt_ = nullptr;
   CLI::Option* contact_opt_ = nullptr;
   CLI::Option* minimiser_opt_ = nullptr;
-  std::string input_, state_, contact_ = "hertz", rule_ = "pruned", minimiser_ = "fire", output_;
-  double energy_threshold_ = 1e-16;
+  // The defaults of `bijam run`: its contact law, backbone rule and minimiser.
+  std::string input_, state_, contact_ = contact_law_name(RunRequest{}.contact);
+  std::string rule_ = backbone_rule_names.name(NetworkOptions{}.rule);
+  std::string minimiser_ = FireSettings{}.minimiser, output_;
+  double energy_threshold_ = LocatorOptions{}.energy_threshold;
   std::size_t task_ = 0;
-  bool minimise_ = false, json_ = false, quiet_ = false, force_ = false;
+  bool minimise_ = false, force_ = false;
+  OutputFlags output_flags_;
 };
 
 } // namespace bijam::app

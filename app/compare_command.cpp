@@ -1,6 +1,8 @@
 #include "app/compare_command.hpp"
 
 #include "app/figure_format_option.hpp"
+#include "app/output_flags.hpp"
+#include "app/output_rule.hpp"
 #include "app/result_side.hpp"
 #include "compare/convergence_file.hpp"
 #include "compare/crosscheck.hpp"
@@ -42,6 +44,8 @@ CompareCommand::CompareCommand(CLI::App& parent) {
       ->required();
   command_->add_option("--worst", worst_, "points listed on stdout")->capture_default_str();
   add_figure_format_option(*command_, format_);
+  add_force_flag(*command_, force_);
+  add_output_flags(*command_, output_flags_);
   command_->footer("Differences are A - B. Exit status: 0 report written; 2 bad input (not a "
                    "bijam sweep or run file, an older schema, no grid point in common, gnuplot "
                    "missing), nothing written; 1 other failure.");
@@ -49,7 +53,7 @@ CompareCommand::CompareCommand(CLI::App& parent) {
 
 int CompareCommand::execute() const {
   const FigureFormat format = figure_format_option(format_);
-  const fs::path folder = check_report_folder(output_, crosscheck_report_marker);
+  const fs::path folder = check_report_folder(output_, crosscheck_report_marker, force_);
   const CrosscheckSide a = read_side(a_);
   const CrosscheckSide b = read_side(b_);
   const Crosscheck c = crosscheck(a, b);
@@ -61,10 +65,18 @@ int CompareCommand::execute() const {
     throw InputError("gnuplot is not installed (not found on PATH); the report's figure needs "
                      "it (Debian: apt-get install gnuplot-nox)");
   write_crosscheck_report(folder, a, b, c, format);
-  std::cout << fmt::format("{}: report.md, {} and crosscheck.dat\n", folder.string(),
-                           picture_name("delta_phi", format));
-  for (const std::string& line : crosscheck_summary(a, b, c, worst_))
-    std::cout << "  " << line << '\n';
+  const std::string picture = picture_name("delta_phi", format);
+  std::string text =
+      fmt::format("{}: report.md, {} and crosscheck.dat\n", folder.string(), picture);
+  const std::vector<std::string> lines = crosscheck_summary(a, b, c, worst_);
+  for (const std::string& line : lines)
+    text += "  " + line + '\n';
+  print_result(output_flags_, text,
+               {{"output", folder.string()},
+                {"files", {"report.md", picture, "crosscheck.dat"}},
+                {"points", c.points.size()},
+                {"compared_J1", c.compared_j1},
+                {"summary", lines}});
   return 0;
 }
 

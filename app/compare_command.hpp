@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/output_flags.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -18,6 +20,8 @@ private:
   CLI::App* command_;
   std::string a_, b_, output_, format_ = "png";
   std::size_t worst_ = 5;
+  bool force_ = false;
+  OutputFlags output_flags_;
 };
 
 } // namespace bijam::app

@@ -1,6 +1,7 @@
 #include "app/diagram_command.hpp"
 
 #include "app/figure_format_option.hpp"
+#include "app/output_rule.hpp"
 #include "compare/diagram_report.hpp"
 #include "io/hdf5_file.hpp"
 #include "packing/error.hpp"
@@ -42,8 +43,10 @@ DiagramCommand::DiagramCommand(CLI::App& parent) {
                    "lattice points per axis of the interpolated surface")
       ->check(CLI::Range(21, 2001))
       ->capture_default_str();
-  command_->add_flag("--json", json_,
-                     "print the findings and the paper's claims as one JSON object on stdout");
+  CLI::Option* json = command_->add_flag(
+      "--json", json_, "print the findings and the paper's claims as one JSON object on stdout");
+  command_->add_flag("--quiet", quiet_, "print nothing but errors")->excludes(json);
+  add_force_flag(*command_, force_);
   add_figure_format_option(*command_, format_);
   command_->footer("Exit status: 0 report written; 2 bad input or gnuplot missing or failing, "
                    "nothing written; 1 other failure.");
@@ -174,7 +177,10 @@ int DiagramCommand::execute() const {
   opt.gnuplot = gnuplot_;
   opt.resolution = resolution_;
   opt.format = format;
+  opt.force = force_;
   const DiagramSummary s = write_diagram_report(in, opt);
+  if (quiet_)
+    return 0;
   if (json_) {
     std::cout << summary_json(s, inputs_).dump(2) << '\n';
     return 0;

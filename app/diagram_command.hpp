@@ -21,7 +21,7 @@ private:
   CLI::App* command_;
   std::vector<std::string> inputs_;
   std::string output_, gnuplot_ = "gnuplot", format_ = "png";
-  bool json_ = false;
+  bool json_ = false, quiet_ = false, force_ = false;
   std::optional<double> phi_mono_;
   std::size_t resolution_ = 201;
 };

@@ -1,6 +1,8 @@
 #include "app/equivalence_command.hpp"
 
 #include "app/figure_format_option.hpp"
+#include "app/output_flags.hpp"
+#include "app/output_rule.hpp"
 #include "app/result_side.hpp"
 #include "compare/equivalence.hpp"
 #include "compare/equivalence_report.hpp"
@@ -55,6 +57,8 @@ EquivalenceCommand::EquivalenceCommand(CLI::App& parent) {
   command_->add_option("--add-paper", more_paper_,
                        "another paper-damped DEM file with more seeds (repeatable)");
   add_figure_format_option(*command_, format_);
+  add_force_flag(*command_, force_);
+  add_output_flags(*command_, output_flags_);
   command_->footer("Exit status: 0 report written; 2 bad input, nothing written; 1 other "
                    "failure.");
 }
@@ -66,7 +70,7 @@ int EquivalenceCommand::execute() const {
   if (!(sigmas_ >= 0.0 && sigmas_ <= 10.0))
     throw InputError(fmt::format("--sigmas = {} must lie in [0, 10]", sigmas_));
   const CountRule count_rule = count_rule_names.parse(count_rule_, "--count-rule");
-  const auto folder = check_report_folder(output_, equivalence_report_marker);
+  const auto folder = check_report_folder(output_, equivalence_report_marker, force_);
   if (paper_.empty() && !more_paper_.empty())
     throw InputError("--add-paper needs the paper-damped DEM file as the third argument");
   auto side = [](const std::string& first, const std::vector<std::string>& more) {
@@ -108,10 +112,15 @@ int EquivalenceCommand::execute() const {
     throw InputError("gnuplot is not installed (not found on PATH); the report's maps need it "
                      "(Debian: apt-get install gnuplot-nox)");
   write_equivalence_report(folder, {&fire, &overdamped, paper ? &*paper : nullptr}, e, format);
-  std::cout << fmt::format("{}: report.md, {} and maps.dat\n", folder.string(),
-                           picture_name("maps", format));
-  for (const std::string& line : equivalence_summary(e))
-    std::cout << "  " << line << '\n';
+  const std::string picture = picture_name("maps", format);
+  std::string text = fmt::format("{}: report.md, {} and maps.dat\n", folder.string(), picture);
+  const std::vector<std::string> lines = equivalence_summary(e);
+  for (const std::string& line : lines)
+    text += "  " + line + '\n';
+  print_result(output_flags_, text,
+               {{"output", folder.string()},
+                {"files", {"report.md", picture, "maps.dat"}},
+                {"summary", lines}});
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/output_flags.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -24,6 +26,8 @@ private:
   bool control_ = false;
   std::string count_rule_ = "sign-test";
   std::string format_ = "png";
+  bool force_ = false;
+  OutputFlags output_flags_;
 };
 
 } // namespace bijam::app

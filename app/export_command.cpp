@@ -1,5 +1,6 @@
 #include "app/export_command.hpp"
 
+#include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "io/atomic_file.hpp"
 #include "io/configuration_io.hpp"
@@ -30,6 +31,7 @@ ExportCommand::ExportCommand(CLI::App& parent) {
                            ".xyz .extxyz)");
   command_->add_option("-o,--output", output_, "the configuration file to write")->required();
   add_force_flag(*command_, force_);
+  add_output_flags(*command_, output_flags_);
   command_->footer("Exit status: 0 written; 2 bad input (one line on stderr, nothing written).");
 }
 
@@ -51,9 +53,16 @@ int ExportCommand::execute() const {
     labels.cls.push_back(static_cast<int>(c));
   labels.state = named.name;
   write_configuration_file(output_, s.packing, format, labels);
-  std::cout << fmt::format("wrote state {} of {} (N = {}, phi = {:.6f}) to {} as {}\n", named.name,
+  print_result(output_flags_,
+               fmt::format("wrote state {} of {} (N = {}, phi = {:.6f}) to {} as {}\n", named.name,
                            input_, s.packing.size(), s.packing.phi(), output_,
-                           configuration_format_name(format));
+                           configuration_format_name(format)),
+               {{"output", output_},
+                {"format", configuration_format_name(format)},
+                {"input", input_},
+                {"state", named.name},
+                {"N", s.packing.size()},
+                {"phi", s.packing.phi()}});
   return 0;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/output_flags.hpp"
 #include "app/state_input.hpp"
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,7 @@ private:
   CLI::App* command_;
   std::string input_, state_, format_, output_;
   bool force_ = false;
+  OutputFlags output_flags_;
   std::size_t task_ = 0;
   CLI::Option* task_opt_ = nullptr;
 };

@@ -62,10 +62,11 @@ int main(int argc, char** argv) {
   bijam::app::ConvergeCommand converge(app);
   bijam::app::ScalingCommand scaling(app);
   bijam::app::CompareCommand compare(app);
-  bijam::app::require_plain_numbers(app);
   bijam::app::ReanalyseCommand reanalyse(app);
   bijam::app::EquivalenceCommand equivalence(app);
   bijam::app::AnalyseCommand analyse(app);
+  // After every command, so that none of their numeric options escapes the rule.
+  bijam::app::require_plain_numbers(app);
 
   std::string commands;
   bool known = argc < 2 || argv[1][0] == '-';

@@ -73,6 +73,7 @@ ReanalyseCommand::ReanalyseCommand(CLI::App& parent) {
                      "print the re-analysed summary as JSON (a run: one object; a sweep: an "
                      "array of rows)");
   add_force_flag(*command_, force_);
+  command_->add_flag("--quiet", quiet_, "print nothing but errors")->excludes("--json");
   command_->footer("Exit status: 0 written; 2 bad input (one line on stderr, nothing written).");
 }
 
@@ -120,6 +121,8 @@ int ReanalyseCommand::execute() const {
   if (!is_sweep_file(input_)) {
     const RunResult run = reanalyse_run(read_run_file(input_), choice);
     write_run_file(output_, run);
+    if (quiet_)
+      return 0;
     if (json_)
       std::cout << json_summary(run, output_) << std::endl;
     else
@@ -165,6 +168,8 @@ int ReanalyseCommand::execute() const {
       return std::nullopt;
     return runs[run_of_row[k]];
   });
+  if (quiet_)
+    return 0;
   if (json_) {
     nlohmann::ordered_json array = nlohmann::ordered_json::array();
     for (const TableRow& row : rows)
@@ -204,6 +209,8 @@ int ReanalyseCommand::reanalyse_convergence(const ReanalysisChoice& choice) cons
   // The rate fits and the DEM - FIRE verdicts are made again on the re-located runs.
   const ConvergenceAnalysis analysis = analyse_convergence(c.study, c.runs, c.options);
   write_convergence_file(output_, c.study, c.runs, analysis, c.options);
+  if (quiet_)
+    return 0;
   if (json_) {
     nlohmann::ordered_json lines = nlohmann::ordered_json::array();
     for (const ConvergenceLine& l : analysis.lines)

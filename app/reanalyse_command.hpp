@@ -25,7 +25,7 @@ private:
   double ns_threshold_ = 0, min_gap_ = 0, min_rise_ = 0, ns1_window_ = 0, min_nl_ = 0;
   CLI::Option *ns_threshold_opt_ = nullptr, *min_gap_opt_ = nullptr, *min_rise_opt_ = nullptr,
               *ns1_window_opt_ = nullptr, *min_nl_opt_ = nullptr;
-  bool json_ = false, force_ = false;
+  bool json_ = false, force_ = false, quiet_ = false;
 };
 
 } // namespace bijam::app

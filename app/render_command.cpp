@@ -2,9 +2,11 @@
 
 #include "app/export_command.hpp"
 #include "app/figure_format_option.hpp"
+#include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "backbone/transitions.hpp"
 #include "compare/render.hpp"
+#include "io/analysis_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
@@ -18,6 +20,15 @@ namespace bijam::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string written_text(const FigureFiles& files) {
+  return fmt::format("wrote {} (data {}, gnuplot script {})\n", files.picture, files.data,
+                     files.script);
+}
+
+nlohmann::ordered_json written_json(const FigureFiles& files) {
+  return {{"picture", files.picture}, {"data", files.data}, {"script", files.script}};
+}
 
 // The default title: the run, then `what` (enhanced text, one line each); the path
 // drawn as it is written.
@@ -50,15 +61,22 @@ FigureFormat picture_format(const std::string& output, const CLI::Option* format
 
 RenderCommand::RenderCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
-      "render", "Draw a stored state of a run (disks to scale, coloured by class as in the "
+      "render", "Draw a stored state of a run or an analysis (disks to scale, coloured by "
+                "their contact number Z, the classes of the "
                 "paper's Fig. 3) or, with --fractions, its n_L and n_S against phi (Fig. S2), "
                 "with gnuplot; the data and the .gp script stay beside the picture to restyle.");
   command_
-      ->add_option("run", input_, "the run's HDF5 file (bijam run -o), or a sweep file with --task")
+      ->add_option("run", input_,
+                   "the run's HDF5 file (bijam run -o), a sweep file with --task, or an analysis "
+                   "file (bijam analyse -o)")
       ->required();
   task_opt_ = add_task_option(*command_, task_);
   state_opt_ =
-      command_->add_option("--state", state_, "the state to draw: J1 or J2")->capture_default_str();
+      command_
+          ->add_option("--state", state_,
+                       "the state to draw: J1 or J2 of a run; input or minimised of an analysis "
+                       "(default: its last)")
+          ->capture_default_str();
   command_->add_flag("--fractions", fractions_,
                      "draw n_L and n_S against phi along the run's traces instead of a state");
   normalisation_opt_ = command_->add_option(
@@ -73,6 +91,7 @@ RenderCommand::RenderCommand(CLI::App& parent) {
       ->required();
   format_opt_ = add_figure_format_option(*command_, format_);
   add_force_flag(*command_, force_);
+  add_output_flags(*command_, output_flags_);
   command_->footer("Exit status: 0 drawn; 2 bad input or gnuplot missing (one line on stderr, "
                    "nothing written); 1 gnuplot failed (nothing left behind).");
 }
@@ -95,11 +114,29 @@ int RenderCommand::execute() const {
   for (const std::string& path : {files.picture, files.data, files.script})
     check_output(path, OutputKind::Picture, {input_},
                  force_ || (own_picture && path == files.picture));
-  const RunResult run = read_run_input(input_, task_opt_, task_);
   const std::string label =
       task_opt_->count() > 0 ? fmt::format("{} task {}", input_, task_) : input_;
-
   Figure figure;
+  if (is_analysis_file(input_)) {
+    // bijam analyse -o: states without traces or a run's parameters.
+    if (fractions_)
+      throw InputError(fmt::format("{} is an analysis file: it holds states, not the traces "
+                                   "--fractions draws; give a run file",
+                                   input_));
+    const NamedState s =
+        read_named_state(input_, state_opt_->count() ? state_ : "", task_opt_, task_);
+    const StateObservables& o = s.state.observables;
+    const FigureTitle title =
+        title_.empty()
+            ? FigureTitle{fmt::format("{}: state {} at φ = {:.5f}, n_L = {:.3f}, n_S = {:.3f}",
+                                      label, s.name, o.phi, o.n_large, o.n_small),
+                          ""}
+            : FigureTitle{title_, ""};
+    render_figure(state_figure(s.state, files, title, s.rule), files);
+    print_result(output_flags_, written_text(files), written_json(files));
+    return 0;
+  }
+  const RunResult run = read_run_input(input_, task_opt_, task_);
   if (fractions_) {
     bool of_all = false;
     if (normalisation_opt_->count() > 0) {
@@ -125,8 +162,7 @@ int RenderCommand::execute() const {
     figure = state_figure(s, files, title, text_parameter(run, "backbone_rule"));
   }
   render_figure(figure, files);
-  std::cout << fmt::format("wrote {} (data {}, gnuplot script {})\n", files.picture, files.data,
-                           files.script);
+  print_result(output_flags_, written_text(files), written_json(files));
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/output_flags.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -20,6 +22,7 @@ private:
   std::string input_, state_ = "J1", output_, normalisation_, title_, format_ = "png";
   CLI::Option* format_opt_ = nullptr;
   bool fractions_ = false, force_ = false;
+  OutputFlags output_flags_;
   std::size_t task_ = 0;
   CLI::Option* task_opt_ = nullptr;
 };

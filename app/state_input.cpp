@@ -57,7 +57,10 @@ NamedState read_named_state(const std::string& path, const std::string& name,
   if (!is_analysis_file(path)) {
     const RunResult run = read_run_input(path, task_opt, task);
     const std::string n = name.empty() ? "J1" : name;
-    return {n, run.contact, stored_state(run, n, path)};
+    const ParameterValue* rule = run.parameters.find("backbone_rule");
+    return {n, run.contact,
+            rule && std::holds_alternative<std::string>(*rule) ? std::get<std::string>(*rule) : "",
+            stored_state(run, n, path)};
   }
   if (task_opt->count() != 0)
     throw InputError(fmt::format("--task applies to a sweep file; {} is an analysis file", path));
@@ -69,10 +72,10 @@ NamedState read_named_state(const std::string& path, const std::string& name,
   for (auto& [n, s] : states) {
     held += (held.empty() ? "" : ", ") + n;
     if (n == name)
-      return {n, stored.contact, std::move(s)};
+      return {n, stored.contact, stored.rule, std::move(s)};
   }
   if (name.empty())
-    return {states.back().first, stored.contact, std::move(states.back().second)};
+    return {states.back().first, stored.contact, stored.rule, std::move(states.back().second)};
   throw InputError(
       fmt::format("{} holds no state {}: the states it holds are {}", path, name, held));
 }

@@ -26,6 +26,7 @@ CLI::Option* add_task_option(CLI::App& command, std::size_t& task);
 struct NamedState {
   std::string name;    // J1, J2 (a run) or input, minimised (bijam analyse -o)
   std::string contact; // the contact law the state was made or analysed with
+  std::string rule;    // the backbone rule of its classes ("" if unrecorded)
   FullState state;
 };
 

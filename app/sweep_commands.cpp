@@ -4,6 +4,7 @@
 #include "app/output_rule.hpp"
 #include "app/progress_printer.hpp"
 #include "app/run_command.hpp"
+#include "app/study_driver.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
 #include "sweeps/merge.hpp"
@@ -133,6 +134,7 @@ SweepCommand::SweepCommand(CLI::App& parent) {
   command_->add_flag("--no-traces", no_traces_,
                      "store only the table, not each run's traces and transition states");
   command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  add_force_flag(*command_, force_);
   command_->footer("Exit status: 0 all packings done (failed ones are recorded in the table); "
                    "2 bad input, nothing written; 1 other failure.");
 }
@@ -141,7 +143,7 @@ int SweepCommand::execute() const {
   const Grid grid = load_grid(grid_);
   SweepOptions opt;
   opt.output = output_;
-  opt.jobs = jobs_ > 0 ? jobs_ : std::max(1u, std::thread::hardware_concurrency());
+  opt.jobs = jobs_ > 0 ? jobs_ : usable_cpus();
   opt.resume = resume_;
   if (shard_opt_->count() > 0)
     opt.shard = parse_shard(shard_);
@@ -149,7 +151,7 @@ int SweepCommand::execute() const {
   if (std::filesystem::is_regular_file(output_) && !is_sweep_file(output_))
     throw InputError(
         fmt::format("{} exists and is not a bijam sweep file; choose another output", output_));
-  check_output(output_, OutputKind::Sweep, {grid_}, false);
+  check_output(output_, OutputKind::Sweep, {grid_}, force_);
   if (!quiet_)
     opt.progress = progress_printer();
   opt.on_count = [](std::size_t done, std::size_t total) {

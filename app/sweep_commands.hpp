@@ -20,7 +20,7 @@ private:
   std::string grid_, output_, shard_;
   CLI::Option* shard_opt_ = nullptr;
   std::size_t jobs_ = 0;
-  bool resume_ = false, no_traces_ = false, quiet_ = false;
+  bool resume_ = false, no_traces_ = false, quiet_ = false, force_ = false;
 };
 
 // `bijam merge OUT IN...`

@@ -317,7 +317,7 @@ DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOpti
   if (options.output.empty())
     throw InputError("diagram: give the report's folder with -o");
   // The one folder rule of every report (compare/report_folder.hpp).
-  const fs::path target = check_report_folder(options.output, report_marker);
+  const fs::path target = check_report_folder(options.output, report_marker, options.force);
 
   const DiagramAnalysis a = analyse(input, options);
   DiagramSummary summary;

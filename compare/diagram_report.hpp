@@ -37,6 +37,7 @@ struct DiagramOptions {
   std::string gnuplot = "gnuplot"; // the program that renders the figures
   std::size_t resolution = 201;    // lattice points per axis of the interpolated surface
   FigureFormat format = FigureFormat::Png;
+  bool force = false; // replace a report folder of another kind (never foreign files)
 };
 
 // The figures and the numbers, for the caller to tell the user.

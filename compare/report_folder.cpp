@@ -62,7 +62,7 @@ void refuse_foreign_files(const fs::path& dir, const std::string& output) {
                                output, list));
 }
 
-fs::path check_report_folder(const std::string& output, const std::string& marker) {
+fs::path check_report_folder(const std::string& output, const std::string& marker, bool force) {
   if (output.empty())
     throw InputError("the report folder's path is empty");
   fs::path target = fs::absolute(output).lexically_normal();
@@ -72,9 +72,10 @@ fs::path check_report_folder(const std::string& output, const std::string& marke
   if (fs::exists(target, ec)) {
     if (!fs::is_directory(target, ec))
       throw InputError(fmt::format("{} exists and is not a folder", output));
-    if (!fs::is_empty(target, ec) && !starts_with_marker(target, marker))
-      throw InputError(fmt::format("{} exists and is not a report of this kind; remove it or "
-                                   "choose another folder",
+    if (!fs::is_empty(target, ec) && !starts_with_marker(target, marker) && !force)
+      throw InputError(fmt::format("{} exists and is not a report of this kind; it is replaced "
+                                   "only with --force (and only if it holds nothing but a "
+                                   "report); or choose another folder",
                                    output));
     refuse_foreign_files(target, output);
   }

@@ -13,8 +13,11 @@ namespace bijam {
 // absent, an empty folder, or a folder whose report.md starts with the line `marker`
 // and which holds nothing a report does not write (a previous report of the same kind,
 // which will be replaced); so it can be called before any long work, and nothing but a
-// report is ever replaced. Its parent folder must exist (the rule of every output).
-std::filesystem::path check_report_folder(const std::string& output, const std::string& marker);
+// report is ever replaced. With `force`, a report of another kind is replaced too;
+// never a folder holding anything a report does not write. Its parent folder must
+// exist (the rule of every output).
+std::filesystem::path check_report_folder(const std::string& output, const std::string& marker,
+                                          bool force = false);
 
 // The entries of dir a report does not write (anything but regular .md, .png, .pdf, .svg,
 // .gp and .dat files), sorted; and the refusal (InputError) when there are any.

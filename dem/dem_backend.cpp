@@ -348,7 +348,6 @@ RunResult run_dem(const RunRequest& request, const DemSettings& settings) {
   p.set("t_c_min_pair", std::string(ts.fastest));
   p.set("dt", dt / tc);
   p.set("reference_strain", settings.reference_strain);
-  p.set("reference_overlap", settings.reference_strain);
   p.set("v0", settings.v0);
   p.set("relax_kinetic_threshold", settings.relax_kinetic_threshold);
   p.set("relax_max_time", settings.relax_max_time);

@@ -172,6 +172,7 @@ void write_analysis_file(const std::string& path, const AnalysisRecord& record) 
     f.set_string("input", record.input);
     f.set_string("input_format", record.input_format);
     f.set_string("contact", record.contact);
+    f.set_string("rule", record.rule);
     f.set_double("length_scale", record.length_scale);
     write_build_provenance(f);
     hdf5::Group states = f.create_group(state_group);
@@ -209,6 +210,7 @@ StoredAnalysis read_analysis_file(const std::string& path) {
                                    f.get_int64("schema"), analysis_schema));
     StoredAnalysis out;
     out.contact = f.get_string("contact");
+    out.rule = f.get_string("rule");
     const hdf5::Group states = f.open_group(state_group);
     for (const std::string& name : states.links())
       out.states.emplace_back(name, detail::read_state(states, name, result_schema));

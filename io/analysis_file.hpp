@@ -35,6 +35,7 @@ struct AnalysedState {
 
 struct AnalysisRecord {
   std::string input, input_format, contact;
+  std::string rule; // the backbone rule of the stored class: pruned or paper
   double length_scale = 1.0; // the input's lengths times this are bijam's (d_L = 1)
   std::vector<AnalysedState> states;
 };
@@ -55,7 +56,8 @@ SummaryKeyDoc analysis_key_doc(const std::string& key);
 void write_analysis_file(const std::string& path, const AnalysisRecord& record);
 bool is_analysis_file(const std::string& path);
 struct StoredAnalysis {
-  std::string contact;                                   // the law the states were analysed with
+  std::string contact; // the law the states were analysed with
+  std::string rule;    // the backbone rule of their class
   std::vector<std::pair<std::string, FullState>> states; // by name, in the file's order
 };
 // Throws InputError for a file that is not an analysis file, of another schema,

@@ -1,5 +1,6 @@
 #include "io/run_record.hpp"
 
+#include "io/parameter_units.hpp"
 #include "io/run_states.hpp"
 
 #include "backbone/isostaticity.hpp"
@@ -24,11 +25,25 @@ namespace {
 
 using detail::as_int64;
 using detail::as_size;
+
 using detail::read_state;
 using detail::read_trace;
 using detail::write_state;
 using detail::write_trace;
 using hdf5::Group;
+
+// Schema 4 named the root's schema and wall time as every other bijam file and the
+// summary do (schema, wall_s; before: schema_version, wall_seconds).
+constexpr std::int64_t one_name_schema = 4;
+constexpr const char* schema_attribute = "schema";
+constexpr const char* old_schema_attribute = "schema_version";
+// The units of /parameters' and /result's attributes, under their names (schema 4).
+constexpr const char* units_group = "units";
+
+std::int64_t stored_schema(const Group& root) {
+  return root.get_int64(root.has_attribute(schema_attribute) ? schema_attribute
+                                                             : old_schema_attribute);
+}
 
 void write_parameter(Group& g, const std::string& key, const ParameterValue& v) {
   std::visit(
@@ -111,7 +126,7 @@ void write_run(Group& root, const RunResult& r) {
   root.set_string("program", result_program);
   root.set_string("version", bijam::version);
   write_build_provenance(root);
-  root.set_int64("schema_version", result_schema);
+  root.set_int64(schema_attribute, result_schema);
   root.set_string("backend", r.backend);
   root.set_string("contact", r.contact);
   root.set_string("minimiser", r.minimiser);
@@ -125,7 +140,7 @@ void write_run(Group& root, const RunResult& r) {
   root.set_int64("N_L", as_int64(c.n_large));
   root.set_int64("N_S", as_int64(c.n_small));
   root.set_bool("converged", r.converged);
-  root.set_double("wall_seconds", r.wall_seconds);
+  root.set_double("wall_s", r.wall_seconds);
   root.set_int64("force_evaluations", as_int64(r.force_evaluations));
   root.set_int64("minimisations", as_int64(r.minimisations));
   root.set_int64("steps", as_int64(r.steps));
@@ -134,6 +149,12 @@ void write_run(Group& root, const RunResult& r) {
     Group p = root.create_group("parameters");
     for (const auto& [key, value] : r.parameters.values)
       write_parameter(p, key, value);
+    // An attribute carries no attributes of its own: each one's units sit under its
+    // name in a units group beside it.
+    Group u = p.create_group(units_group);
+    for (const auto& [key, value] : r.parameters.values)
+      if (const std::string unit = parameter_units(key); !unit.empty())
+        u.set_string(key, unit);
   }
   {
     Group t = root.create_group("transitions");
@@ -150,9 +171,13 @@ void write_run(Group& root, const RunResult& r) {
   }
   {
     Group s = root.create_group("result");
+    Group u = s.create_group(units_group);
     for (const auto& [key, value] : run_summary(r))
-      if (value)
+      if (value) {
         write_parameter(s, key, *value);
+        if (const std::string unit = summary_key_doc(key).units; !unit.empty())
+          u.set_string(key, unit);
+      }
   }
   {
     Group traces = root.create_group("traces");
@@ -172,7 +197,7 @@ void write_run(Group& root, const RunResult& r) {
 
 RunResult read_run(const Group& root) {
   RunResult r;
-  const std::int64_t schema = root.get_int64("schema_version");
+  const std::int64_t schema = stored_schema(root);
   if (schema < oldest_readable_schema || schema > result_schema)
     throw hdf5::Error(fmt::format("{} has schema {}; this bijam reads schemas {} to {}",
                                   root.path(), schema, oldest_readable_schema, result_schema));
@@ -191,7 +216,7 @@ RunResult read_run(const Group& root) {
     throw hdf5::Error(fmt::format("N = {} of {} is not N_L + N_S = {}", root.get_int64("N"),
                                   root.path(), c.total()));
   r.converged = root.get_bool("converged");
-  r.wall_seconds = root.get_double("wall_seconds");
+  r.wall_seconds = root.get_double(schema >= one_name_schema ? "wall_s" : "wall_seconds");
   r.force_evaluations = as_size(root.get_int64("force_evaluations"), "force_evaluations");
   r.minimisations = as_size(root.get_int64("minimisations"), "minimisations");
   r.steps = as_size(root.get_int64("steps"), "steps");
@@ -249,10 +274,10 @@ RunResult read_run_file(const std::string& path) {
     if (!f.has_attribute("program") || f.attribute_kind("program") != hdf5::AttributeKind::String ||
         f.get_string("program") != result_program)
       throw InputError(fmt::format("{} is not a bijam result file", path));
-    if (!f.has_attribute("schema_version") ||
-        f.attribute_kind("schema_version") != hdf5::AttributeKind::Int64)
+    const char* name = f.has_attribute(schema_attribute) ? schema_attribute : old_schema_attribute;
+    if (!f.has_attribute(name) || f.attribute_kind(name) != hdf5::AttributeKind::Int64)
       throw InputError(fmt::format("{} is not a bijam result file (no schema version)", path));
-    const std::int64_t schema = f.get_int64("schema_version");
+    const std::int64_t schema = f.get_int64(name);
     if (schema < oldest_readable_schema || schema > result_schema)
       throw InputError(fmt::format("{}: schema {} not supported (this bijam {} reads schema {})",
                                    path, schema, bijam::version, result_schema));

@@ -13,15 +13,17 @@ namespace bijam {
 // The layout of a bijam result file, schema 3 (all names as written). Every
 // dataset carries string attributes `units` and `description`.
 //
-//   /                 attributes: program = "bijam", version, schema_version, backend,
+//   /                 attributes: program = "bijam", version, schema, backend,
 //                     contact, minimiser ("" for dem), seed, delta, xs_requested, xs, fn,
-//                     N, N_L, N_S, converged, wall_seconds, force_evaluations,
+//                     N, N_L, N_S, converged, wall_s, force_evaluations,
 //                     minimisations, steps
-//   /parameters       one attribute per Parameters entry, in order, with its own type
+//   /parameters       one attribute per Parameters entry, in order, with its own type;
+//                     /parameters/units: a string attribute per entry, its units
 //   /transitions      count, phi_J1, index_J1, has_phi_J2 (+ phi_J2, index_J2 if present),
 //                     n_S1_window, n_S1_window_states (the n_S the J2 rule compared)
 //   /result           the flat summary (run_summary below) as attributes, null ones left
-//                     out: what a reader wants first; derived, never read back
+//                     out: what a reader wants first; derived, never read back;
+//                     /result/units: a string attribute per key, its units
 //   /traces/<branch>  one group per trace in order, one column dataset per
 //                     StateObservables field under the summary's names without the
 //                     transition number (phi, P, E, K, Z, Z_backbone, n_L, n_S,
@@ -43,7 +45,9 @@ inline constexpr const char* result_program = "bijam";
 // (pressure -> P, n_large -> n_L, mean_overlap -> alpha, ...), the per-disk z to
 // coordination, and added the traces' bisection flag; older files are read under
 // their own names, their states all flagged regular.
-inline constexpr std::int64_t result_schema = 3;
+// Schema 4 renamed the root's schema_version and wall_seconds to schema and wall_s
+// (the names of the sweep files and the summary) and added the units groups.
+inline constexpr std::int64_t result_schema = 4;
 inline constexpr std::int64_t oldest_readable_schema = 1;
 
 void write_run(hdf5::Group& root, const RunResult& result);

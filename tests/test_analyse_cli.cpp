@@ -244,7 +244,7 @@ TEST_CASE("analyse: bad input is one line, exit 2, nothing written") {
       {data + " --energy-threshold -1 -o a.h5", "--energy-threshold"},
       {data + " --backbone z5 -o a.h5", "z5"},
       {data + " --contact glue -o a.h5", "glue"},
-      {data + " --json --quiet -o a.h5", "exclude each other"},
+      {data + " --json --quiet -o a.h5", "--json excludes --quiet"},
       {data + " -o mine.txt", "not a bijam analysis file"},
   };
   for (const Case& c : cases) {

@@ -104,7 +104,7 @@ TEST_CASE("export writes J1 and J2 in every format, and they read back", "[cli][
                                  s.packing.box) < 1e-12);
       }
       if (std::string(format) == "xyz") {
-        // species x y z radius Z class: the stored contact numbers and classes.
+        // type x y z radius masses Z class: the stored contact numbers and classes.
         std::istringstream in(slurp(out));
         std::string line;
         std::getline(in, line);
@@ -113,9 +113,10 @@ TEST_CASE("export writes J1 and J2 in every format, and they read back", "[cli][
           std::getline(in, line);
           std::istringstream f(line);
           std::string sp;
-          double x, y, z, r;
+          double x, y, z, r, m;
           int zc, cls;
-          f >> sp >> x >> y >> z >> r >> zc >> cls;
+          f >> sp >> x >> y >> z >> r >> m >> zc >> cls;
+          REQUIRE(m == Approx(4.0 * r * r).epsilon(1e-15));
           REQUIRE(zc == s.z[i]);
           REQUIRE(cls == static_cast<int>(s.cls[i]));
         }
@@ -175,10 +176,10 @@ TEST_CASE("run --init starts either backend from the exported state", "[cli][exp
     while (std::getline(in, line)) {
       std::istringstream f(line);
       std::string sp;
-      double x, y, z, r;
+      double x, y, z, r, m;
       int zc, cls;
-      f >> sp >> x >> y >> z >> r >> zc >> cls;
-      big << fmt::format("{} {} {} 0 {} {} {}\n", sp, 2 * x, 2 * y, 2 * r, zc, cls);
+      f >> sp >> x >> y >> z >> r >> m >> zc >> cls;
+      big << fmt::format("{} {} {} 0 {} {} {} {}\n", sp, 2 * x, 2 * y, 2 * r, m, zc, cls);
     }
     std::ofstream(work.path / "big.xyz") << big.str();
     const Outcome o = run_bijam("run --init big.xyz --contact harmonic --phi-step 0.01 --json",

@@ -215,12 +215,20 @@ TEST_CASE("a run result survives a round trip through its HDF5 file exactly", "[
   SECTION("the root carries provenance and the result group the summary") {
     const hdf5::File f = hdf5::File::open(path);
     CHECK(f.get_string("program") == "bijam");
-    CHECK(f.get_int64("schema_version") == result_schema);
+    CHECK(f.get_int64("schema") == result_schema);
+    CHECK_FALSE(f.has_attribute("schema_version"));
+    CHECK(f.has_attribute("wall_s"));
+    CHECK_FALSE(f.has_attribute("wall_seconds"));
     CHECK(f.get_uint64("seed") == original.seed);
     CHECK(f.get_int64("N") == 64);
     CHECK(f.attribute_kind("converged") == hdf5::AttributeKind::Bool);
     const hdf5::Group result = f.open_group("result");
     CHECK(result.get_double("phi_J2") == *original.transitions.phi_j2);
+    // Every scalar of the summary has its units under its name.
+    const hdf5::Group units = result.open_group("units");
+    CHECK(units.get_string("P1") == "F_0/d_L");
+    CHECK(units.get_string("phi_J1") == "1");
+    CHECK(units.get_string("wall_s") == "s");
     CHECK(result.get_string("minimiser") == "lbfgs");
     const hdf5::Group states = f.open_group("states").open_group("J1");
     const hdf5::Matrix pos = states.read_matrix("positions");
@@ -351,7 +359,7 @@ TEST_CASE("files that are not bijam results are rejected with InputError", "[run
   write_run_file(future, synthetic_result());
   {
     hdf5::File f = hdf5::File::open(future, hdf5::Access::ReadWrite);
-    f.set_int64("schema_version", 99);
+    f.set_int64("schema", 99);
     f.close();
   }
   CHECK_THROWS_WITH(read_run_file(future), Catch::Contains("schema 99 not supported"));

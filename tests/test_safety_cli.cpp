@@ -79,6 +79,10 @@ TEST_CASE("numbers are decimal, finite and in range, never clamped or read as 0"
   refused("run " + quick + " --seed 1.5", dir, "--seed");
   refused("run " + quick + " --seed 18446744073709551616", dir, "--seed");
   refused("run " + quick + " --phi-max nan", dir, "--phi-max");
+  // The commands registered last follow the same rule.
+  refused("reanalyse in.h5 -o out.h5 --min-gap 0x1", dir, "0x1");
+  refused("equivalence a.h5 b.h5 -o eq --tolerance inf", dir, "--tolerance");
+  refused("analyse in.xyz --energy-threshold 0x10", dir, "0x10");
 }
 
 TEST_CASE("an unknown option is named as typed, with the closest one", "[cli]") {

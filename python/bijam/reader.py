@@ -199,6 +199,9 @@ class Run:
     parameters: dict  # every parameter the run used
     result: dict  # the summary: phi_J1, phi_J2, n_L1, ... (null ones absent)
     transitions: dict
+    # units of each parameter and summary value: {"parameters": {key: unit},
+    # "result": {key: unit}} (empty for files before schema 4)
+    units: dict = field(default_factory=dict)
     traces: dict = field(default_factory=dict)
     states: dict = field(default_factory=dict)  # "J1", "J2" -> DataFrame, one row per disk
     state_attributes: dict = field(default_factory=dict)  # "J1" -> box, phi, ...
@@ -259,8 +262,12 @@ def _read_run(group, path, order="branch", wrap=False):
         parameters=_attributes(group["parameters"]) if "parameters" in group else {},
         result=_attributes(group["result"]) if "result" in group else {},
         transitions=_attributes(group["transitions"]) if "transitions" in group else {},
+        units={part: _attributes(group[part]["units"])
+               for part in ("parameters", "result")
+               if part in group and "units" in group[part]},
     )
-    schema = run.attributes.get("schema_version", 3)
+    # Schema 4 named it "schema", as the sweep files do; before, "schema_version".
+    schema = run.attributes.get("schema", run.attributes.get("schema_version", 3))
     if "traces" in group:
         for branch, g in group["traces"].items():
             trace = _frame(g, columns=list(g), missing_ints=False,

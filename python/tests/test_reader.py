@@ -123,6 +123,11 @@ class ReaderTest(unittest.TestCase):
                 self.assertEqual(trace.attrs["descriptions"][column], description)
         self.assertEqual(run.traces["decompression"].attrs["units"]["P"], "F_0/d_L")
         self.assertEqual(run.traces["decompression"].attrs["units"]["phi"], "1")
+        # The scalars too: every summary value and parameter has its units.
+        self.assertEqual(set(run.units["result"]), set(run.result))
+        self.assertEqual(run.units["result"]["P1"], "F_0/d_L")
+        self.assertEqual(set(run.units["parameters"]), set(run.parameters))
+        self.assertEqual(run.units["parameters"]["skin"], "d_L")
         disks = run.states["J1"]
         self.assertEqual(list(disks.attrs["units"]), list(disks.columns))
         self.assertEqual(disks.attrs["units"]["x"], described["states/J1/positions"][0])
