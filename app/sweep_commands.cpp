@@ -1,6 +1,7 @@
 #include "app/sweep_commands.hpp"
 
 #include "app/interrupt_handler.hpp"
+#include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "app/progress_printer.hpp"
 #include "app/run_command.hpp"
@@ -134,6 +135,8 @@ SweepCommand::SweepCommand(CLI::App& parent) {
   command_->add_flag("--no-traces", no_traces_,
                      "store only the table, not each run's traces and transition states");
   command_->add_flag("--quiet", quiet_, "no progress lines on stderr");
+  command_->add_flag("--json", json_,
+                     "print the summary as one JSON object on stdout (progress stays on stderr)");
   add_force_flag(*command_, force_);
   command_->footer("Exit status: 0 all packings done (failed ones are recorded in the table); "
                    "2 bad input, nothing written; 1 other failure.");
@@ -145,10 +148,11 @@ int SweepCommand::execute() const {
   opt.output = output_;
   opt.jobs = jobs_ > 0 ? jobs_ : usable_cpus();
   opt.resume = resume_;
+  opt.replace = force_;
   if (shard_opt_->count() > 0)
     opt.shard = parse_shard(shard_);
   opt.traces = !no_traces_;
-  if (std::filesystem::is_regular_file(output_) && !is_sweep_file(output_))
+  if (!force_ && std::filesystem::is_regular_file(output_) && !is_sweep_file(output_))
     throw InputError(
         fmt::format("{} exists and is not a bijam sweep file; choose another output", output_));
   check_output(output_, OutputKind::Sweep, {grid_}, force_);
@@ -160,8 +164,18 @@ int SweepCommand::execute() const {
   };
   on_interrupt(on_sweep_signal);
   const SweepReport r = run_sweep(grid, opt, run_spec_from_arguments);
-  std::cout << fmt::format("{}: {} packings ({} already done, {} run now, {} failed) in {:.1f} s\n",
-                           output_, r.tasks, r.already_done, r.ran, r.failed, r.wall_seconds);
+  OutputFlags flags;
+  flags.json = json_;
+  // --quiet has always meant the progress lines alone; the summary stays.
+  print_result(flags,
+               fmt::format("{}: {} packings ({} already done, {} run now, {} failed) in {:.1f} s\n",
+                           output_, r.tasks, r.already_done, r.ran, r.failed, r.wall_seconds),
+               {{"output", output_},
+                {"packings", r.tasks},
+                {"already_done", r.already_done},
+                {"ran", r.ran},
+                {"failed", r.failed},
+                {"wall_s", r.wall_seconds}});
   return 0;
 }
 
@@ -171,6 +185,7 @@ MergeCommand::MergeCommand(CLI::App& parent) {
   command_->add_option("output", output_, "the merged file")->required();
   command_->add_option("inputs", inputs_, "sweep files of the same grid")->required();
   add_force_flag(*command_, force_);
+  add_output_flags(*command_, output_flags_);
 }
 
 int MergeCommand::execute() const {
@@ -183,15 +198,20 @@ int MergeCommand::execute() const {
   }
   check_output(output_, OutputKind::Sweep, inputs_, force_);
   const MergeReport r = merge_sweeps(output_, inputs_);
-  std::cout << fmt::format("{}: {} packings from {} file(s)", output_, r.rows, inputs_.size());
+  std::string text =
+      fmt::format("{}: {} packings from {} file(s)", output_, r.rows, inputs_.size());
   if (!r.missing.empty()) {
     std::string list;
     for (std::size_t k = 0; k < r.missing.size() && k < 20; ++k)
       list += (k ? "," : "") + std::to_string(r.missing[k]);
-    std::cout << fmt::format("; {} grid task(s) missing: {}{}", r.missing.size(), list,
-                             r.missing.size() > 20 ? ",..." : "");
+    text += fmt::format("; {} grid task(s) missing: {}{}", r.missing.size(), list,
+                        r.missing.size() > 20 ? ",..." : "");
   }
-  std::cout << '\n';
+  print_result(output_flags_, text + '\n',
+               {{"output", output_},
+                {"packings", r.rows},
+                {"inputs", inputs_},
+                {"missing_tasks", r.missing}});
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/output_flags.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstddef>
@@ -20,7 +22,7 @@ private:
   std::string grid_, output_, shard_;
   CLI::Option* shard_opt_ = nullptr;
   std::size_t jobs_ = 0;
-  bool resume_ = false, no_traces_ = false, quiet_ = false, force_ = false;
+  bool resume_ = false, no_traces_ = false, quiet_ = false, force_ = false, json_ = false;
 };
 
 // `bijam merge OUT IN...`
@@ -35,6 +37,7 @@ private:
   std::string output_;
   std::vector<std::string> inputs_;
   bool force_ = false;
+  OutputFlags output_flags_;
 };
 
 // `bijam table FILE [--csv | --json] [--average]`

@@ -87,7 +87,9 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
   const bool parts_existed = fs::exists(parts);
   bool output_has_runs = false;
 
-  if (fs::exists(output) || parts_existed) {
+  // --force replaces a finished file afresh; parts of an unfinished sweep are resumed or kept.
+  const bool replacing = options.replace && !options.resume && !parts_existed;
+  if ((fs::exists(output) || parts_existed) && !replacing) {
     if (!options.resume)
       throw InputError(fmt::format("{} already exists: pass --resume to continue that sweep, or "
                                    "choose another output",

@@ -15,6 +15,8 @@ struct SweepOptions {
   std::string output;
   std::size_t jobs = 1;
   bool resume = false;
+  // Without resume: an existing output is replaced by a fresh sweep (--force), not refused.
+  bool replace = false;
   std::optional<Shard> shard;
   bool traces = true; // store each run's traces and transition states in the output
   std::function<void(const std::string&)> progress;
