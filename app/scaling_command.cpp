@@ -94,7 +94,9 @@ ScalingCommand::ScalingCommand(CLI::App& parent) {
                  "phi_J(N) extrapolated to N -> infinity (nu free and fixed) and the exponents "
                  "of P and Z_backbone - Z_iso above J1 (and of the excess over J2).");
   command_->allow_extras();
-  command_->add_option("--sizes", sizes_, "numbers of disks N, comma-separated, each 16-1000000")
+  command_
+      ->add_option("--sizes", sizes_,
+                   "numbers of disks N, comma-separated, each 16-1000000, at most 64 sizes")
       ->capture_default_str();
   command_->add_option("--seeds", seeds_, "seeds as numbers and ranges, e.g. 1-5 or 1,4,7-9")
       ->capture_default_str();

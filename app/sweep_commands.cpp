@@ -124,7 +124,9 @@ SweepCommand::SweepCommand(CLI::App& parent) {
                "resumable, and shardable for a job array.");
   command_->add_option("grid", grid_, "the grid file")->required();
   command_->add_option("-o,--output", output_, "the sweep's HDF5 file")->required();
-  command_->add_option("--jobs", jobs_, "packings run at a time, 1 to 1024 (default: the cores)")
+  command_
+      ->add_option("--jobs", jobs_,
+                   "packings run at a time, 1 to 1024 (default: the CPUs this process may use)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
   command_->add_flag("--resume", resume_,
                      "continue the sweep already in OUTPUT: run exactly the packings it lacks");
@@ -186,6 +188,8 @@ MergeCommand::MergeCommand(CLI::App& parent) {
   command_->add_option("inputs", inputs_, "sweep files of the same grid")->required();
   add_force_flag(*command_, force_);
   add_output_flags(*command_, output_flags_);
+  command_->footer("Exit status: 0 merged (missing grid tasks are listed, not an error); 2 bad "
+                   "input (inputs of different grids, a packing twice), nothing written.");
 }
 
 int MergeCommand::execute() const {
@@ -222,6 +226,9 @@ TableCommand::TableCommand(CLI::App& parent) {
   command_->add_flag("--json", json_, "one JSON array of row objects")->excludes(csv);
   command_->add_flag("--average", average_,
                      "mean and standard deviation over the realisations of each grid point");
+  command_->footer("Columns are the run summary's keys (bijam run --json), their units in the "
+                   "sweep file's /table; a note on stderr counts the grid tasks missing. Exit "
+                   "status: 0 printed; 2 bad input (not a sweep file, damaged).");
 }
 
 int TableCommand::execute() const {
