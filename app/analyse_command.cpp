@@ -4,6 +4,7 @@
 #include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "app/state_input.hpp"
+#include "app/summary.hpp"
 #include "backbone/packing_analysis.hpp"
 #include "backbone/transitions.hpp"
 #include "fire/minimiser.hpp"
@@ -88,13 +89,7 @@ void check_packing(const Packing& p, const std::string& path) {
 
 nlohmann::ordered_json summary_json(const Summary& summary) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& [key, value] : summary) {
-    if (!value) {
-      j[key] = nullptr;
-      continue;
-    }
-    std::visit([&, k = key](const auto& v) { j[k] = v; }, *value);
-  }
+  add_summary_values(j, summary);
   return j;
 }
 

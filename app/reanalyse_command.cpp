@@ -25,13 +25,7 @@ nlohmann::ordered_json row_json(const TableRow& row) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["task"] = row.task;
   j["status"] = row.status;
-  for (const auto& [key, value] : row.values) {
-    if (!value) {
-      j[key] = nullptr;
-      continue;
-    }
-    std::visit([&, k = key](const auto& v) { j[k] = v; }, *value);
-  }
+  add_summary_values(j, row.values);
   return j;
 }
 

@@ -106,15 +106,19 @@ std::string human_summary(const RunResult& r, const std::string& output) {
   return out;
 }
 
-std::string json_summary(const RunResult& r, const std::string& output) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& [key, value] : run_summary(r)) {
+void add_summary_values(nlohmann::ordered_json& j, const Summary& summary) {
+  for (const auto& [key, value] : summary) {
     if (!value) {
       j[key] = nullptr;
       continue;
     }
     std::visit([&, k = key](const auto& v) { j[k] = v; }, *value);
   }
+}
+
+std::string json_summary(const RunResult& r, const std::string& output) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  add_summary_values(j, run_summary(r));
   j["output"] = output.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(output);
   // A warning quoting a path need not be UTF-8; replace rather than fail the run.
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
