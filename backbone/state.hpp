@@ -10,7 +10,7 @@
 
 namespace bijam {
 
-// The observables of one state of a packing (DESIGN.md, "Backbone and observables").
+// The observables of one state of a packing (docs/definitions.md, "Backbone and observables").
 struct StateObservables {
   double phi = 0.0;
   double pressure = 0.0;            // virial, elastic part

@@ -5,7 +5,8 @@
 namespace bijam {
 
 // Normal viscous damping of the spring-dashpot contact, F_n = F_el(alpha) + gamma_n alpha_dot,
-// with gamma_n = psi sqrt(m* k_n) and k_n = F_el / alpha the secant stiffness (DESIGN.md).
+// with gamma_n = psi sqrt(m* k_n) and k_n = F_el / alpha the secant stiffness
+// (docs/definitions.md, "Contact laws and damping").
 //
 // For a power-law force F_el = c alpha^p the head-on collision in the variables
 // alpha = A x, t = T s reduces to x'' = -x^p - psi x^((p-1)/2) x', x(0) = 0, x'(0) = 1,

@@ -1,5 +1,6 @@
 // The DEM force loop (the minimisers' SIMD kernel with a dashpot policy) against a
-// brute-force sum over every pair of the spring-dashpot law as DESIGN.md states it.
+// brute-force sum over every pair of the spring-dashpot law as docs/definitions.md
+// ("Contact laws and damping") states it.
 #include "dem/dem_system.hpp"
 #include "packing/composition.hpp"
 #include "packing/initial_configuration.hpp"
