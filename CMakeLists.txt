@@ -20,7 +20,7 @@ add_compile_options(-fno-trapping-math)
 # instruction set (x86-64) and no fused multiply-adds, so the same seed gives the
 # same numbers on any x86-64 machine. -DBIJAM_ARCH=native uses this machine's
 # instruction set (SIMD gathers, FMA) and lets the compiler contract a * b + c:
-# faster (see README), but the last bits of a result then depend on the CPU.
+# faster (see docs/architecture.md, "Builds"), but the last bits of a result then depend on the CPU.
 set(BIJAM_ARCH "" CACHE STRING "value of -march= (empty: the compiler's default; native: this machine's)")
 if(BIJAM_ARCH STREQUAL "native")
   set(bijam_contract_default ON)

@@ -38,7 +38,7 @@ struct LocatorOptions {
   // default. The paper's SM Sec. II writes N_S^c / N, but its own statements need
   // the per-species fraction: n_L1 >= 90 % together with n_S1 >= 70 % at delta >=
   // 0.6 (over N the two cannot sum above 1), and a second transition of the 50:50
-  // mixture by number (N_S^c / N <= f_n = 0.5 < n_S* = 0.6). README, "Definitions".
+  // mixture by number (N_S^c / N <= f_n = 0.5 < n_S* = 0.6). docs/definitions.md.
   bool ns_of_all = false; // named by ns_normalisation_names
   // phi_J2 must lie at least this far above phi_J1 to count as a second transition.
   // "Clearly above": five times the seed-to-seed spread of phi_J1 at N = 1000, so

@@ -23,7 +23,7 @@ namespace bijam {
 // the two sides find second transitions equally often. SignTest is the default:
 // EverySeed failed FIRE against FIRE itself at a step of 0.004 instead of 0.005 (the
 // same minimisation, same disks, seeds 5-8) at 5 of the 42 crosscheck points, the
-// rate at which it failed overdamped DEM against FIRE (README, "DEM against
+// rate at which it failed overdamped DEM against FIRE (docs/validation.md, "DEM against
 // minimisation").
 enum class CountRule { EverySeed, SignTest };
 inline constexpr NameTable<CountRule, 2> count_rule_names{

@@ -35,7 +35,7 @@ struct DemSettings {
   // dt = t_c / n. 25 keeps the restitution within 0.2 % of e = 0.9 (0.85 % at e = 0.5) at
   // overlaps up to 10 % of r_i + r_j (bench_dem_restitution), above the 3 % the
   // protocol reaches; halving dt moves the mean phi_J1 by +0.0004 +- 0.0003 (50:50)
-  // and -0.0001 +- 0.0011 (delta 0.15, X_S 0.1), 16 seeds each (README, Performance).
+  // and -0.0001 +- 0.0011 (delta 0.15, X_S 0.1), 16 seeds each (bench/PERFORMANCE.md).
   int steps_per_collision = 25;
   double v0 = 1e-2; // initial velocities uniform in [-v0, v0] (units d_L / t_c)
   double relax_kinetic_threshold = 1e-12; // stage II ends below this KE per disk (law units)

@@ -35,7 +35,7 @@ struct FireSettings {
   // Hertz J1 states lacked 11-18 of the 2N' - 1 contacts of an isostatic
   // backbone (mean over 10 seeds, N = 1000, three mixtures; up to 44); with 1e-5
   // all 30 are isostatic or above, phi_J1 moves by less than its standard error,
-  // and a run costs 7-28 % more force evaluations (README, "Definitions").
+  // and a run costs 7-28 % more force evaluations (docs/definitions.md).
   MinimiserSettings minimisation{.relative_force_tolerance = 1e-5};
   double phi_step = 0.005;     // coarse step of the compression and decompression branches
   double j1_resolution = 1e-5; // bracket width on phi_J1 after bisection

@@ -52,7 +52,9 @@ void write_summary(hdf5::Group& g, const Summary& summary) {
   for (const auto& [key, value] : summary) {
     if (!value)
       continue;
-    const hdf5::Doc doc = analysis_key_doc(key).doc();
+    // Doc holds views: the strings they point into must outlive the writes.
+    const SummaryKeyDoc described = analysis_key_doc(key);
+    const hdf5::Doc doc = described.doc();
     std::visit(
         [&, &k = key](const auto& v) {
           using T = std::decay_t<decltype(v)>;

@@ -10,7 +10,7 @@
 
 namespace bijam {
 
-// The layout of a bijam result file, schema 3 (all names as written). Every
+// The layout of a bijam result file, schema 4 (all names as written). Every
 // dataset carries string attributes `units` and `description`.
 //
 //   /                 attributes: program = "bijam", version, schema, backend,

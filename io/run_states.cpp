@@ -24,7 +24,7 @@ struct DoubleField {
   const char* description;
 };
 
-// Units (README, "Units"): lengths in d_L, the large-disk diameter; forces in F_0,
+// Units (docs/definitions.md, "Units and model"): lengths in d_L, the large-disk diameter; forces in F_0,
 // the contact constant's unit (k d_L harmonic, E* d_L^2 Hertz); energies in F_0 d_L;
 // the 2D virial pressure in F_0 / d_L.
 constexpr DoubleField double_fields[] = {

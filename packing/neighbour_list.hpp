@@ -33,7 +33,7 @@ public:
   // near_fraction: near_reach / skin, in (0, 1]; 1 makes the near pairs the Verlet list.
   explicit NeighbourList(double skin = 0.1, double near_fraction = default_near_fraction);
 
-  // A twentieth: whole runs at N = 1000 were fastest between 0.02 and 0.1 (README).
+  // A twentieth: whole runs at N = 1000 were fastest between 0.02 and 0.1 (bench/PERFORMANCE.md).
   static constexpr double default_near_fraction = 0.05;
 
   void build(const Packing& p);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -227,6 +228,16 @@ TEST_CASE("analyse --minimise: relaxed at fixed box, both states stored for rend
   CHECK(d.datasets > 40);
   CHECK(d.units == d.datasets);
   CHECK(d.descriptions == d.datasets);
+  // ... and says it in words, not in whatever bytes a dangling view pointed at.
+  const std::string listing = dir.file("a.txt");
+  REQUIRE(std::system(("h5dump -a /analysis/input/P/units '" + dir.file("a.h5") + "' > '" +
+                       listing + "'")
+                          .c_str()) == 0);
+  CHECK(slurp(listing).find("\"F_0/d_L\"") != std::string::npos);
+  REQUIRE(std::system(("h5dump -a /analysis/input/pruned_n_S/description '" +
+                       dir.file("a.h5") + "' > '" + listing + "'")
+                          .c_str()) == 0);
+  CHECK(slurp(listing).find("N_S^c / N_S under the pruned rule") != std::string::npos);
 }
 
 TEST_CASE("analyse: bad input is one line, exit 2, nothing written") {

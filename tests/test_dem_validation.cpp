@@ -55,7 +55,7 @@ TEST_CASE("N = 1000 mixture: phi_J1 against the rate for both regimes, overdampe
   CHECK(std::abs(mean(overdamped_minus_fire)) < 0.002);
 }
 
-// Its cost is measured by benchmarks (bench/, README Performance), not asserted here.
+// Its cost is measured by benchmarks (bench/, bench/PERFORMANCE.md), not asserted here.
 TEST_CASE("the default rate: halving it moves the mean phi_J1 by less than 0.002",
           "[dem][validation]") {
   const DemSettings defaults;
@@ -123,7 +123,7 @@ void check_two_transitions(BackboneRule rule) {
 // Both backends with the default (pruned) backbone, deep inside the two-transition
 // region (delta 0.1, X_S 0.05: 4 of 4 seeds by FIRE and by overdamped DEM on the
 // equivalence map). At delta 0.15, X_S 0.1, near its edge, FIRE finds two in 1-4 of
-// 10 seeds and the paper-damped DEM in 13 of 16 (README, Definitions).
+// 10 seeds and the paper-damped DEM in 13 of 16 (docs/validation.md).
 TEST_CASE("delta = 0.1, X_S = 0.05, N = 1000: two transitions by both backends",
           "[dem][fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);

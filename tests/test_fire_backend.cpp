@@ -129,7 +129,7 @@ void check_two_transitions(BackboneRule rule) {
 // Deep inside the two-transition region: delta 0.1, X_S 0.05 (4 of 4 seeds on the
 // equivalence map). At delta 0.15, X_S 0.1, near the region's edge under the default
 // definitions since the relative force tolerance, FIRE finds two transitions in only
-// 1-4 of 10 seeds (README, Definitions), so that point no longer tests "jams twice".
+// 1-4 of 10 seeds (docs/validation.md), so that point no longer tests "jams twice".
 TEST_CASE("validation: delta = 0.1, X_S = 0.05 jams twice (default, pruned backbone)",
           "[fire][validation]") {
   check_two_transitions(BackboneRule::Pruned);
