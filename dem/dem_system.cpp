@@ -29,13 +29,8 @@ DemSystem::DemSystem(Packing packing, std::vector<double> velocities, const Cont
     if (!seen[s])
       radius[s] = radius[1 - s];
   for (unsigned a = 0; a < 2; ++a)
-    for (unsigned b = a; b < 2; ++b) {
-      const double ma = 4.0 * radius[a] * radius[a];
-      const double mb = 4.0 * radius[b] * radius[b];
-      const unsigned pt = a + b;
-      m_eff_[pt] = ma * mb / (ma + mb);
-      inv_dmin_[pt] = 1.0 / (2.0 * std::min(radius[a], radius[b]));
-    }
+    for (unsigned b = a; b < 2; ++b)
+      inv_dmin_[a + b] = 1.0 / (2.0 * std::min(radius[a], radius[b]));
   psi_ = psi;
   d_min_ = 2.0 * std::min(radius[0], radius[1]);
   mass_.resize(2 * n);

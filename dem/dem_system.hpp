@@ -95,7 +95,6 @@ public:
   double phi() const { return disk_area_ / (packing_.box * packing_.box); }
   DemForceTotals totals() const;
   std::array<double, 2> momentum() const;
-  double pair_mass(unsigned pair_type) const { return m_eff_[pair_type]; }
   // Largest alpha / (smaller diameter of the pair) at the present positions.
   double worst_relative_overlap() const;
 
@@ -128,8 +127,7 @@ private:
   std::vector<double> mass_;     // per coordinate
   ContactLaw law_;
   NeighbourList list_;
-  std::array<double, 3> m_eff_{};    // by pair type: 0 LL, 1 LS, 2 SS
-  std::array<double, 3> inv_dmin_{}; // 1 / smaller diameter
+  std::array<double, 3> inv_dmin_{}; // by pair type (0 LL, 1 LS, 2 SS): 1 / smaller diameter
   double psi_ = 0.0;
   double d_min_ = 0.0; // smallest diameter: alpha below guard * d_min is within the guard
   PairScratch scratch_;

@@ -2,13 +2,19 @@
 
 // What the tests that drive the built `bijam` executable share: a scratch
 // folder, running a command with its output captured, and reading it back.
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace bijam::test {
 
@@ -123,6 +129,106 @@ inline bool make_small_sweep(const fs::path& dir, const fs::path& capture,
   write(dir / "small.toml", small_diagram_grid);
   return run_bijam("sweep small.toml -o " + name + " --quiet --jobs 2", dir, capture).status == 0;
 }
+
+// Polls `ready` until it holds, for at most `limit`: a test that must act once bijam has
+// reached some point waits for that point, not for a guess of how long it takes here.
+template <class Ready>
+bool wait_for(Ready&& ready, std::chrono::seconds limit = std::chrono::seconds(60)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() >= deadline)
+      return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// How many files in dir end in `extension`; 0 while dir does not exist.
+inline std::size_t count_files(const fs::path& dir, const std::string& extension) {
+  std::size_t n = 0;
+  std::error_code ec;
+  // The error_code forms: bijam may create or remove dir while it is read.
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    n += it->path().extension() == extension;
+  return n;
+}
+
+// `bijam <args>` started from `cwd` without waiting for it, stdout discarded and stderr
+// into `err`, for the tests that signal it mid-work. One a test leaves running (a failed
+// REQUIRE) is killed and reaped, so no packing outlives its test.
+class Background {
+public:
+  Background(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& err) {
+    // Built before fork: until exec the child may make only async-signal-safe calls.
+    std::vector<std::string> argv_text{BIJAM_EXECUTABLE};
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : argv_text)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string dir = cwd.string(), err_path = err.string();
+    // Closed by the exec: until then the child is a copy of this test, with the test
+    // runner's own signal handlers, which catches() would take for bijam's.
+    int exec_done[2];
+    if (::pipe2(exec_done, O_CLOEXEC) != 0)
+      return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int null = ::open("/dev/null", O_RDWR);
+      const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (null < 0 || e < 0 || ::chdir(dir.c_str()) != 0 || ::dup2(null, 0) < 0 ||
+          ::dup2(null, 1) < 0 || ::dup2(e, 2) < 0)
+        ::_exit(127);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    ::close(exec_done[1]);
+    char c;
+    while (pid_ > 0 && ::read(exec_done[0], &c, 1) < 0 && errno == EINTR) {
+    }
+    ::close(exec_done[0]);
+  }
+  ~Background() {
+    if (running()) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+
+  // Reaps it if it has ended.
+  bool running() {
+    if (pid_ <= 0)
+      return false;
+    if (!ended_ && ::waitpid(pid_, &status_, WNOHANG) == pid_)
+      ended_ = true;
+    return !ended_;
+  }
+  // Whether it has set a handler for sig (SigCgt in /proc/PID/status).
+  bool catches(int sig) const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("SigCgt:", 0) == 0)
+        return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1u;
+    return false;
+  }
+  void signal(int sig) const {
+    if (pid_ > 0) // kill(-1, ...) would signal every process this user may
+      ::kill(pid_, sig);
+  }
+  // The raw wait status.
+  int wait() {
+    if (pid_ > 0 && !ended_ && ::waitpid(pid_, &status_, 0) == pid_)
+      ended_ = true;
+    return status_;
+  }
+
+private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool ended_ = false;
+};
 
 inline std::size_t lines(const std::string& s) {
   std::size_t n = 0;

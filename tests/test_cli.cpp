@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -210,17 +211,23 @@ TEST_CASE("--help states the options, their defaults and the exit statuses", "[c
 TEST_CASE("SIGTERM during a run exits cleanly and leaves no output", "[cli]") {
   TempDir work("work"), capture("capture");
   const fs::path out = work.path / "out.h5";
+  const fs::path err = capture.path / "stderr";
   // A packing large enough to be still running when the signal arrives.
-  const std::string cmd = "cd '" + work.path.string() +
-                          "' && '" BIJAM_EXECUTABLE
-                          "' run --delta 0.714285714 --fn 0.5 -N 2000 --quiet -o '" +
-                          out.string() + "' >/dev/null 2>'" + (capture.path / "stderr").string() +
-                          "' & pid=$!; sleep 1; kill -TERM $pid; wait $pid; exit $?";
-  const int raw = std::system(cmd.c_str()); // std::system runs it with sh
+  Background run(
+      {"run", "--delta", "0.714285714", "--fn", "0.5", "-N", "2000", "--quiet", "-o", out.string()},
+      work.path, err);
+  // bijam sets its handler just before the packing starts, and --quiet leaves stderr empty
+  // until then: a SIGTERM any earlier would kill it before it could clean up or say so.
+  if (!wait_for([&] { return run.catches(SIGTERM) || !run.running(); }))
+    FAIL("bijam run set no SIGTERM handler within 60 s");
+  if (!run.running())
+    FAIL("bijam ended before it was signalled, saying: " << slurp(err));
+  run.signal(SIGTERM);
+  const int raw = run.wait();
   REQUIRE(WIFEXITED(raw));
   CHECK(WEXITSTATUS(raw) == 143);
-  const std::string err = slurp(capture.path / "stderr");
-  CHECK(lines(err) == 1);
-  CHECK(err.find("SIGTERM") != std::string::npos);
+  const std::string said = slurp(err);
+  CHECK(lines(said) == 1);
+  CHECK(said.find("SIGTERM") != std::string::npos);
   CHECK(entries(work.path).empty());
 }

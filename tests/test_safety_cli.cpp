@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -226,11 +227,21 @@ TEST_CASE("an interrupted sweep says how far it got", "[cli]") {
   TempDir dir("interrupt"), capture("capture");
   write(dir.path / "grid.toml", "backend = \"fire\"\nN = 400\ndelta = [0.714285714]\n"
                                 "fn = [0.5]\nrealisations = 8\n");
-  const Outcome o = run_bijam("sweep grid.toml -o o.h5 --jobs 1 --quiet", dir.path, capture.path,
-                              "", "timeout -s TERM 2");
-  INFO(o.err);
-  CHECK(o.err.find("packings done; rerun with --resume") != std::string::npos);
-  CHECK(lines(o.err) == 1);
+  const fs::path err = capture.path / "stderr";
+  Background sweep({"sweep", "grid.toml", "-o", "o.h5", "--jobs", "1", "--quiet"}, dir.path, err);
+  // A finished packing in o.h5.parts/ means the sweep is under way with its handler set,
+  // with the packings after it left for the signal to interrupt.
+  if (!wait_for(
+          [&] { return count_files(dir.path / "o.h5.parts", ".h5") > 0 || !sweep.running(); }))
+    FAIL("the sweep finished no packing within 60 s");
+  if (!sweep.running())
+    FAIL("bijam ended before it was signalled, saying: " << slurp(err));
+  sweep.signal(SIGTERM);
+  sweep.wait();
+  const std::string said = slurp(err);
+  INFO(said);
+  CHECK(said.find("packings done; rerun with --resume") != std::string::npos);
+  CHECK(lines(said) == 1);
 }
 
 TEST_CASE("export and render take --task K for a run stored in a sweep file", "[cli]") {

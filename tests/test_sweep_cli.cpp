@@ -1,8 +1,9 @@
 // Sweeps through the real executable: resume after SIGKILL, shards and merge,
 // determinism across --jobs, and refusals that leave the output untouched.
+#include "tests/cli_support.hpp"
+
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +11,6 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -91,11 +91,7 @@ phi-step = 0.01
 )";
 
 std::size_t count_parts(const std::string& dir) {
-  std::size_t n = 0;
-  if (fs::exists(dir))
-    for (const auto& e : fs::directory_iterator(dir))
-      n += e.path().extension() == ".h5";
-  return n;
+  return bijam::test::count_files(dir, ".h5");
 }
 
 } // namespace
@@ -108,20 +104,15 @@ TEST_CASE("a sweep killed with SIGKILL and resumed equals an uninterrupted one",
 
   // Start the same sweep on one job and kill it once some packings are done.
   const std::string out = w / "killed.h5";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl(BIJAM_EXECUTABLE, BIJAM_EXECUTABLE, "sweep", (w / "g.toml").c_str(), "-o", out.c_str(),
-            "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
+  bijam::test::Background sweep({"sweep", w / "g.toml", "-o", out, "--jobs", "1", "--quiet"},
+                                w.path, w / "stderr");
   const std::string parts = out + ".parts";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (count_parts(parts) < 3 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  REQUIRE(WIFSIGNALED(status));
+  if (!bijam::test::wait_for([&] { return count_parts(parts) >= 3 || !sweep.running(); }))
+    FAIL("the sweep finished fewer than 3 packings within 60 s");
+  if (!sweep.running())
+    FAIL("the sweep ended before it was killed, saying: " << bijam::test::slurp(w / "stderr"));
+  sweep.signal(SIGKILL);
+  REQUIRE(WIFSIGNALED(sweep.wait()));
   const std::size_t finished = count_parts(parts);
   REQUIRE(finished >= 3);
   REQUIRE(finished < 12);
