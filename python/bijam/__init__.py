@@ -10,6 +10,7 @@
     sweep.run(7)                     # the full run of task 7 (when the sweep stored it)
     bijam.load_convergence("conv.h5"), bijam.load_scaling("sc.h5")
     bijam.load_equivalence("eq/")    # the report folder of bijam equivalence
+    a = bijam.load_analysis("a.h5")  # bijam analyse -o: a.summary["input"]["Z"], a.states
     bijam.load(path)                 # any of them, by the file's kind
     bijam.describe("run.h5")         # units and description of every dataset
 
@@ -20,10 +21,11 @@ load_run(path, order="stored") gives the file's order.
 
 __version__ = "0.1.0"
 
-from .reader import Run, Sweep, describe, load_run, load_sweep, wrap_positions
+from .reader import (PackingAnalysis, Run, Sweep, describe, load_analysis, load_run, load_sweep,
+                     wrap_positions)
 from .studies import (Analysis, Convergence, Equivalence, Scaling, load, load_convergence,
                       load_equivalence, load_scaling)
 
-__all__ = ["Analysis", "Convergence", "Equivalence", "Run", "Scaling", "Sweep", "describe",
-           "load", "load_convergence", "load_equivalence", "load_run", "load_scaling",
-           "load_sweep", "wrap_positions", "__version__"]
+__all__ = ["Analysis", "Convergence", "Equivalence", "PackingAnalysis", "Run", "Scaling", "Sweep",
+           "describe", "load", "load_analysis", "load_convergence", "load_equivalence",
+           "load_run", "load_scaling", "load_sweep", "wrap_positions", "__version__"]

@@ -252,6 +252,37 @@ class Run:
         return atoms
 
 
+def _read_states(states, schema, wrap):
+    """The disks (one DataFrame per state, one row per disk) and the attributes of
+    every state in a /states group laid out as a run file's (schema `schema`)."""
+    frames, attrs = {}, {}
+    for name, g in states.items():
+        attributes = {_renamed(k, schema): v for k, v in _attributes(g).items()}
+        columns, units, descriptions = {}, {}, {}
+        for k, d in g.items():
+            data = d[()]
+            if data.ndim == 2 and data.shape[1] == 2:
+                if wrap:
+                    data = wrap_positions(data, attributes["box"])
+                names = ("x", "y")
+                columns["x"], columns["y"] = data[:, 0], data[:, 1]
+            else:
+                names = ("radius" if k == "radii" else _renamed(k, schema, True),)
+                columns[names[0]] = data
+            for n in names:
+                units[n] = _label(d, "units")
+                descriptions[n] = _label(d, "description")
+                if wrap and n in ("x", "y"):
+                    descriptions[n] = f"disk centre {n}, wrapped into [0, box)"
+        frame = _labelled(pd.DataFrame(columns), units, descriptions)
+        if schema < 3:
+            _fill_units(frame)
+        frame.attrs["wrapped"] = bool(wrap)
+        frames[name] = frame
+        attrs[name] = attributes
+    return frames, attrs
+
+
 def _read_run(group, path, order="branch", wrap=False):
     """A Run from an HDF5 group laid out as a run file's root."""
     if order not in _ORDERS:
@@ -279,30 +310,7 @@ def _read_run(group, path, order="branch", wrap=False):
                 _fill_units(trace)
             run.traces[branch] = _branch_order(trace) if order == "branch" else trace
     if "states" in group:
-        for name, g in group["states"].items():
-            attributes = {_renamed(k, schema): v for k, v in _attributes(g).items()}
-            columns, units, descriptions = {}, {}, {}
-            for k, d in g.items():
-                data = d[()]
-                if data.ndim == 2 and data.shape[1] == 2:
-                    if wrap:
-                        data = wrap_positions(data, attributes["box"])
-                    names = ("x", "y")
-                    columns["x"], columns["y"] = data[:, 0], data[:, 1]
-                else:
-                    names = ("radius" if k == "radii" else _renamed(k, schema, True),)
-                    columns[names[0]] = data
-                for n in names:
-                    units[n] = _label(d, "units")
-                    descriptions[n] = _label(d, "description")
-                    if wrap and n in ("x", "y"):
-                        descriptions[n] = f"disk centre {n}, wrapped into [0, box)"
-            frame = _labelled(pd.DataFrame(columns), units, descriptions)
-            if schema < 3:
-                _fill_units(frame)
-            frame.attrs["wrapped"] = bool(wrap)
-            run.states[name] = frame
-            run.state_attributes[name] = attributes
+        run.states, run.state_attributes = _read_states(group["states"], schema, wrap)
     if "warnings" in group:
         run.warnings = list(_column(group["warnings"]))
     return run
@@ -394,3 +402,43 @@ def load_sweep(path):
         # Integer columns mark an absent value (a failed task) with -1.
         table = _indexed(_frame(f["table"], missing_ints=True), "task")
         return Sweep(path=path, attributes=_attributes(f), table=table, stored_tasks=stored)
+
+
+# The layout of the states in an analysis file: a run file's, as of run schema 4.
+_ANALYSIS_STATE_SCHEMA = 4
+
+
+@dataclass
+class PackingAnalysis:
+    """What `bijam analyse -o` writes: each state it analysed ("input" as read and, with
+    --minimise, "minimised") as a run stores its states, and the analysis' numbers.
+
+    states: name -> DataFrame, one row per disk (x, y, radius, species, coordination,
+    class under the chosen rule, class_pruned, class_z4); state_attributes: name -> its
+    box, phi and observables; summary: name -> {key: value}, the keys of `bijam analyse
+    --json` (contacts, Z, P, E, and per rule pruned_* and z4_*: backbone, marginal and
+    rattler counts per species, n_L, n_S in both normalisations, Z_backbone, Maxwell's
+    count); units: name -> {key: unit}; attributes: the root's (input, input_format,
+    contact, rule, length_scale, provenance)."""
+
+    path: str
+    attributes: dict
+    states: dict = field(default_factory=dict)
+    state_attributes: dict = field(default_factory=dict)
+    summary: dict = field(default_factory=dict)
+    units: dict = field(default_factory=dict)
+
+
+def load_analysis(path, *, wrap=False):
+    """The analysis file `bijam analyse -o` wrote at `path` (a PackingAnalysis)."""
+    with h5py.File(path, "r") as f:
+        _check_bijam(f, path)
+        if _kind(f) != "analysis":
+            raise ValueError(f"{path} is not a bijam analysis file")
+        out = PackingAnalysis(path=path, attributes=_attributes(f))
+        out.states, out.state_attributes = _read_states(f["states"], _ANALYSIS_STATE_SCHEMA,
+                                                        wrap)
+        for name, g in f["analysis"].items():
+            out.summary[name] = {k: _value(d[()][0]) for k, d in g.items()}
+            out.units[name] = {k: _label(d, "units") for k, d in g.items()}
+    return out

@@ -232,10 +232,10 @@ def load_equivalence(path):
 
 def load(path, **options):
     """Whatever bijam wrote at `path`, by its kind: a Run, Sweep, Convergence,
-    Scaling or (for a report folder) Equivalence.
+    Scaling, PackingAnalysis or (for a report folder) Equivalence.
 
     options go to load_run for a run file (order, wrap)."""
-    from .reader import load_run, load_sweep
+    from .reader import load_analysis, load_run, load_sweep
 
     if os.path.isdir(path):
         return load_equivalence(path)
@@ -243,7 +243,7 @@ def load(path, **options):
         _check_bijam(f, path)
         kind = _kind(f)
     loaders = {"": load_run, "sweep": load_sweep, "convergence": load_convergence,
-               "scaling": load_scaling}
+               "scaling": load_scaling, "analysis": load_analysis}
     if kind not in loaders:
         raise ValueError(f"{path}: bijam file of unknown kind {kind!r}")
     return loaders[kind](path, **options) if kind == "" else loaders[kind](path)

@@ -41,6 +41,10 @@ class ReaderTest(unittest.TestCase):
         bijam_cli("sweep", "grid.toml", "-o", "sweep.h5", "--jobs", "1", "--quiet", cwd=d)
         cls.csv = list(csv.DictReader(io.StringIO(bijam_cli("table", "sweep.h5", "--csv",
                                                             cwd=d))))
+        lattice = os.path.join(os.path.dirname(__file__), "..", "..", "tests", "data", "lammps",
+                               "lattice.data")
+        cls.analysis = json.loads(bijam_cli("analyse", lattice, "--minimise", "--json", "-o",
+                                            "analysis.h5", cwd=d))
 
     @classmethod
     def tearDownClass(cls):
@@ -111,6 +115,29 @@ class ReaderTest(unittest.TestCase):
         self.assertTrue((np.diff(compression["phi"].to_numpy()) > 0).all())
         with self.assertRaises(ValueError):
             bijam.load_run(self.path("run.h5"), order="sorted")
+
+    def test_an_analysis_file_is_what_analyse_printed(self):
+        a = bijam.load_analysis(self.path("analysis.h5"))
+        self.assertIsInstance(bijam.load(self.path("analysis.h5")), bijam.PackingAnalysis)
+        self.assertEqual(sorted(a.states), ["input", "minimised"])
+        for name, printed in self.analysis["states"].items():
+            for key, value in printed.items():
+                if value is None:
+                    self.assertNotIn(key, a.summary[name])
+                elif isinstance(value, bool):
+                    self.assertEqual(bool(a.summary[name][key]), value, key)
+                else:
+                    self.assertEqual(a.summary[name][key], value, key)
+        self.assertEqual(a.units["input"]["P"], "F_0/d_L")
+        disks = a.states["input"]
+        self.assertEqual(len(disks), 72)
+        # The square lattice: every disk in the backbone under both rules.
+        self.assertTrue((disks["class_z4"] == 2).all())
+        self.assertTrue((disks["class_pruned"] == 2).all())
+        self.assertEqual(int(disks["coordination"].sum()), 2 * self.analysis["states"]["input"]["contacts"])
+        self.assertEqual(a.attributes["contact"], "hertz")
+        with self.assertRaises(ValueError):
+            bijam.load_analysis(self.path("run.h5"))
 
     def test_every_dataframe_carries_its_units(self):
         run = bijam.load_run(self.path("run.h5"))
