@@ -1,6 +1,6 @@
 #pragma once
 
-#include "packing/error.hpp"
+#include "packing/named_registry.hpp"
 
 #include <string>
 #include <string_view>
@@ -35,13 +35,7 @@ template <class... Laws> struct LawRegistry<std::variant<Laws...>> {
   static std::vector<std::string> names() { return {Laws::name...}; }
 
   // "a, b or c", for help texts and messages.
-  static std::string names_text() {
-    const std::vector<std::string> n = names();
-    std::string out;
-    for (std::size_t k = 0; k < n.size(); ++k)
-      out += (k == 0 ? "" : k + 1 == n.size() ? " or " : ", ") + n[k];
-    return out;
-  }
+  static std::string names_text() { return bijam::names_text(names()); }
 
   // The law of that name with its default constant; throws InputError listing
   // the names otherwise. The only place a law's name is compared.
@@ -49,8 +43,7 @@ template <class... Laws> struct LawRegistry<std::variant<Laws...>> {
     Law out;
     const bool found = ((name == Laws::name ? (out = Laws{}, true) : false) || ...);
     if (!found)
-      throw InputError("unknown contact law '" + std::string(name) + "': allowed are " +
-                       names_text());
+      throw_unknown_name("contact law", name, names_text());
     return out;
   }
 

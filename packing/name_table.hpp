@@ -1,12 +1,13 @@
 #pragma once
 
-#include "packing/error.hpp"
+#include "packing/named_registry.hpp"
 
 #include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 // The names of an enum's values, written once beside the enum as
 //   inline constexpr NameTable<Rule, 2> rule_names{{{Rule::A, "a"}, {Rule::B, "b"}}};
@@ -26,10 +27,10 @@ template <class E, std::size_t N> struct NameTable {
 
   // "a, b or c", for help texts and messages.
   std::string names_text() const {
-    std::string out;
-    for (std::size_t k = 0; k < N; ++k)
-      out += std::string(k == 0 ? "" : k + 1 == N ? " or " : ", ") + entries[k].second;
-    return out;
+    std::vector<std::string> names;
+    for (const auto& entry : entries)
+      names.emplace_back(entry.second);
+    return bijam::names_text(names);
   }
 
   // Throws InputError "unknown <what> '<name>': allowed are ..." for anything else.
@@ -37,8 +38,7 @@ template <class E, std::size_t N> struct NameTable {
     for (const auto& [v, n] : entries)
       if (name == n)
         return v;
-    throw InputError("unknown " + std::string(what) + " '" + std::string(name) + "': allowed are " +
-                     names_text());
+    throw_unknown_name(what, name, names_text());
   }
 
   bool contains(std::string_view name) const {
