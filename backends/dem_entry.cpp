@@ -1,25 +1,16 @@
-// The dem backend's registry entry: its options and their checks.
+// The dem backend's registry entry: its options, parsed into DemSettings, whose ranges
+// the DEM checks itself (check_dem_options).
 #include "backends/backend_option.hpp"
 #include "backends/builtin_backends.hpp"
 #include "dem/damping_regime.hpp"
 #include "dem/dem_backend.hpp"
-#include "packing/error.hpp"
 
-#include <cstdint>
 #include <fmt/format.h>
-#include <utility>
+#include <string>
 
 namespace bijam::detail {
 
 namespace {
-
-// Bounds that keep every run finite (said in the messages).
-constexpr double min_sample_dphi = 1e-6;
-constexpr double min_dem_rate = 1e-8;
-
-[[noreturn]] void bad(const std::string& what) {
-  throw InputError(what);
-}
 
 // "2e-05 harmonic, 1e-06 hertz": each law's DEM rigidity threshold, for --help.
 std::string default_pressure_thresholds() {
@@ -34,7 +25,6 @@ class DemOptions final : public BackendOptions {
 public:
   explicit DemOptions(CLI::App& cmd) {
     DemSettings& dem = dem_;
-    steps_per_collision_ = dem.steps_per_collision;
     const std::string group = "DEM backend (--backend dem)";
     options_ = {
         backend_option(cmd, group, "--rate", dem.rate,
@@ -50,7 +40,7 @@ public:
                        "background damping in 1/t_c, in [0, 1e3] (0: the regime's default)"),
         backend_option(cmd, group, "--relax-damping", dem.relax_damping,
                        "background damping of the paper regime while relaxing (stage II), 1/t_c"),
-        backend_option(cmd, group, "--dt-factor", steps_per_collision_,
+        backend_option(cmd, group, "--dt-factor", dem.steps_per_collision,
                        "time steps per binary collision time, dt = t_c / n, in [10, 100000]"),
         backend_option(cmd, group, "--reference-strain", dem.reference_strain,
                        "overlap / contact distance at which t_c is taken (Hertz), in (0, 0.5]"),
@@ -82,28 +72,13 @@ public:
     rq.locator.criterion = RigidityCriterion::Pressure;
     if (persistence)
       d.persistence = static_cast<int>(*persistence);
-    if (steps_per_collision_ < 10 || steps_per_collision_ > 100'000)
-      bad(fmt::format("--dt-factor = {} must lie in [10, 100000] (dt = t_c / n)",
-                      steps_per_collision_));
-    d.steps_per_collision = static_cast<int>(steps_per_collision_);
-    // Each sample is at least one time step, so a finer spacing only repeats
-    // states; slower rates than the bound take more than ~1e9 steps.
-    if (!(d.sample_dphi >= min_sample_dphi))
-      bad(fmt::format("--sample-dphi = {} must be at least {:g}", d.sample_dphi, min_sample_dphi));
-    for (const auto& [name, rate] :
-         {std::pair{"--rate", d.rate}, {"--compaction-rate", d.compaction_rate}})
-      if (rate > 0.0 && rate < min_dem_rate)
-        bad(fmt::format("{} = {} is slower than bijam runs: it must lie in [{:g}, 0.1]", name, rate,
-                        min_dem_rate));
-    // The ranges live with the backend, so the command line cannot drift from them.
-    check_dem_settings(rq, d);
+    check_dem_options(rq, d); // the ranges live with the backend (dem/dem_settings_check.hpp)
     return d;
   }
 
 private:
   DemSettings dem_; // bound to the options: holds the parsed values afterwards
   std::string damping_ = damping_regime_names.name(DemSettings{}.damping);
-  std::int64_t steps_per_collision_ = 0;
   std::vector<CLI::Option*> options_;
 };
 
