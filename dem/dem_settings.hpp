@@ -34,10 +34,10 @@ struct DemSettings {
   // Drag -gamma_b m v on peculiar velocities, in units of 1/t_c; 0: the regime's
   // default (paper: none outside stage II; overdamped: 1 in every stage).
   double background_damping = 0;
-  // dt = t_c / n. 25 keeps the restitution within 0.2 % of e = 0.9 (0.85 % at e = 0.5) at
+  // dt = t_c / n. 25 keeps the restitution within 0.24 % of e = 0.9 (0.85 % at e = 0.5) at
   // overlaps up to 10 % of r_i + r_j (bench_dem_restitution), above the 3 % the
-  // protocol reaches; halving dt moves the mean phi_J1 by +0.0004 +- 0.0003 (50:50)
-  // and -0.0001 +- 0.0011 (delta 0.15, X_S 0.1), 16 seeds each (bench/PERFORMANCE.md).
+  // protocol reaches; halving dt moves the mean phi_J1 by -0.00044 +- 0.00030 (50:50)
+  // and +0.00009 +- 0.00108 (delta 0.15, X_S 0.1), 16 seeds each (bench/PERFORMANCE.md).
   // 64 bits wide, so that --dt-factor parses into it whole and its range is checked here.
   std::int64_t steps_per_collision = 25;
   double v0 = 1e-2; // initial velocities uniform in [-v0, v0] (units d_L / t_c)
