@@ -1,5 +1,7 @@
 #include "app/progress_printer.hpp"
 
+#include "sweeps/progress_lines.hpp"
+
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
@@ -22,11 +24,6 @@ std::size_t terminal_width() {
       return static_cast<std::size_t>(n);
   }
   return 80;
-}
-
-bool reports_one_packing(const std::string& line) {
-  return line.find(" done, ") != std::string::npos &&
-         line.find("already done") == std::string::npos;
 }
 
 } // namespace
@@ -53,7 +50,7 @@ std::function<void(const std::string&)> progress_printer() {
     return [](const std::string& line) { std::cerr << utc_stamp() << line << std::endl; };
   auto open = std::make_shared<bool>(false);
   return [open](const std::string& line) {
-    if (reports_one_packing(line)) {
+    if (is_finished_line(line)) {
       // One column short of the width: a full line would wrap on some terminals.
       const std::size_t width = terminal_width();
       std::cerr << "\r\033[K" << fit_to_width(line, width > 1 ? width - 1 : width) << std::flush;

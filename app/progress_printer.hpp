@@ -6,7 +6,8 @@
 namespace bijam::app {
 
 // Where every command's progress lines go (stderr). On a terminal a line that
-// reports one finished packing redraws a single status line, cut to the
+// reports one finished packing (is_finished_line, sweeps/progress_lines.hpp) redraws a
+// single status line, cut to the
 // terminal's width so it never wraps; other lines stay. Off a terminal (a log,
 // a batch system's output file) every line stays, prefixed with its UTC time.
 std::function<void(const std::string&)> progress_printer();

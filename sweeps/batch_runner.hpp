@@ -28,6 +28,8 @@ struct BatchOptions {
   std::size_t jobs = 1;
   std::string label = "batch"; // starts every progress line
   std::function<void(const std::string&)> progress;
+  // The ended and total run counts, at the start and after every run (PoolOptions::on_count).
+  std::function<void(std::size_t done, std::size_t total)> on_count;
 };
 
 struct BatchOutcome {
@@ -40,14 +42,14 @@ struct BatchOutcome {
 };
 
 // The part file of a task: PARTS/<name>-<hash of arguments>.h5 (and .failed for a run
-// that threw, holding its error).
+// that threw, holding its error): sweeps/run_parts.hpp's scheme with batch_task_key.
 std::string batch_part_path(const std::string& parts, const BatchTask& task);
 
-// Runs every task without a part yet, `jobs` at a time, and writes each finished run
-// at once, atomically, to its part file (a failure to its .failed file), so a kill
-// at any moment loses only the runs in flight and a second call runs exactly those.
-// Leftover temporaries of an interrupted write are removed first. The parts are left
-// in place: the caller gathers them.
+// Runs every task without a part yet, `jobs` at a time, in the worker pool
+// (sweeps/worker_pool.hpp), which writes each finished run at once, atomically, to its part
+// file (a failure to its .failed file), so a kill at any moment loses only the runs in flight
+// and a second call runs exactly those. Leftover temporaries of an interrupted write are
+// removed first. The parts are left in place: the caller gathers them.
 BatchOutcome run_batch(const std::vector<BatchTask>& tasks, const BatchOptions& options);
 
 } // namespace bijam

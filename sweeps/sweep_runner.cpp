@@ -4,18 +4,17 @@
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "sweeps/output_lock.hpp"
+#include "sweeps/progress_lines.hpp"
 #include "sweeps/results_table.hpp"
 #include "sweeps/run_parts.hpp"
 #include "sweeps/sweep_file.hpp"
+#include "sweeps/worker_pool.hpp"
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
-#include <exception>
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
-#include <mutex>
-#include <thread>
 
 namespace bijam {
 
@@ -27,224 +26,189 @@ std::string sweep_parts_dir(const std::string& output) {
 
 namespace {
 
-std::string part_path(const std::string& dir, std::size_t task) {
-  return fmt::format("{}/{}.h5", dir, run_group_name(task));
-}
-std::string failure_path(const std::string& dir, std::size_t task) {
-  return fmt::format("{}/{}.failed", dir, run_group_name(task));
-}
-
-// phi_J of a finished packing, for the progress line.
-std::string jamming_note(const RunResult& r) {
-  if (r.transitions.count == 0)
-    return "never jammed";
-  std::string s = fmt::format("phi_J1 {:.5f}", r.transitions.phi_j1);
-  if (r.transitions.count >= 2 && r.transitions.phi_j2)
-    s += fmt::format(", phi_J2 {:.5f}", *r.transitions.phi_j2);
-  return s;
-}
+// The folder's marker: which grid its parts are runs of.
+constexpr const char* grid_marker = "grid_hash";
 
 struct Finished {
   TableRow row;
   std::string source; // where the full run lives: a part file or "output#task"; empty if none
 };
 
-} // namespace
-
-SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
-                      const RunArgumentParser& parse) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<Task> all = grid_tasks(grid);
+// The tasks of the grid this sweep runs (its shard's), each with its checked run options.
+struct SweepTasks {
   std::vector<Task> tasks;
+  std::map<std::size_t, RunSpec> specs; // by task index
+  std::size_t grid_tasks = 0;
+};
+
+SweepTasks select_tasks(const Grid& grid, const SweepOptions& options,
+                        const RunArgumentParser& parse) {
+  SweepTasks s;
+  const std::vector<Task> all = grid_tasks(grid);
+  s.grid_tasks = all.size();
   for (const Task& t : all)
     if (!options.shard || options.shard->holds(t.index))
-      tasks.push_back(t);
-  if (tasks.empty())
+      s.tasks.push_back(t);
+  if (s.tasks.empty())
     throw InputError(fmt::format("shard {} of this grid holds no task (the grid has {})",
                                  options.shard->spec(), all.size()));
   if (options.jobs < 1)
     throw InputError("--jobs must be at least 1");
-
   // Every task's options are checked before anything is written.
-  std::map<std::size_t, RunSpec> specs;
-  for (const Task& t : tasks) {
+  for (const Task& t : s.tasks) {
     try {
-      specs.emplace(t.index, parse(t.run_arguments(grid)));
+      s.specs.emplace(t.index, parse(t.run_arguments(grid)));
     } catch (const InputError& e) {
       throw InputError(fmt::format("grid task {} (delta = {}, {} = {}, seed {}): {}", t.index,
                                    t.delta, grid.composition_key, t.composition, t.seed, e.what()));
     }
   }
+  return s;
+}
 
-  SweepHeader header{
-      grid.text, grid.hash, grid.path, grid.backend, options.shard ? options.shard->spec() : "all",
-      all.size()};
-  const std::string& output = options.output;
-  const std::string parts = sweep_parts_dir(output);
-  // Held to the end: a second sweep (or --resume) of this output is refused.
-  const OutputLock claim(output);
+// What an earlier try of this sweep left: the table in the output and the parts.
+struct EarlierTry {
   std::map<std::size_t, Finished> done;
-  const bool parts_existed = fs::exists(parts);
-  bool output_has_runs = false;
+  bool parts_existed = false;
+  bool output_has_runs = false; // a gathered file: nothing may be added to it
+};
 
+// Refuses an output or parts folder that this sweep may not continue (no --resume, another
+// grid or shard) and reads what it may.
+EarlierTry read_earlier_try(const Grid& grid, const SweepOptions& options,
+                            const SweepHeader& header, const RunParts& parts) {
+  EarlierTry e;
+  const std::string& output = options.output;
+  e.parts_existed = fs::exists(parts.folder());
   // --force replaces a finished file afresh; parts of an unfinished sweep are resumed or kept.
-  const bool replacing = options.replace && !options.resume && !parts_existed;
-  if ((fs::exists(output) || parts_existed) && !replacing) {
-    if (!options.resume)
-      throw InputError(fmt::format("{} already exists: pass --resume to continue that sweep, or "
-                                   "choose another output",
-                                   fs::exists(output) ? output : parts));
-    if (fs::exists(output)) {
-      const SweepContents old = read_sweep_file(output);
-      if (old.header.grid_hash != grid.hash)
-        throw InputError(fmt::format("{} was made from another grid (hash {}, this grid {}): "
-                                     "resume it with the grid file it was made from",
-                                     output, old.header.grid_hash, grid.hash));
-      if (old.header.shard != header.shard)
-        throw InputError(
-            fmt::format("{} holds shard {}, not {}", output, old.header.shard, header.shard));
-      output_has_runs = hdf5::File::open(output).has_group("runs");
-      for (const TableRow& r : old.rows)
-        done[r.task] = Finished{r, output_has_runs && r.status != "failed"
+  const bool replacing = options.replace && !options.resume && !e.parts_existed;
+  if ((!fs::exists(output) && !e.parts_existed) || replacing)
+    return e;
+  if (!options.resume)
+    throw InputError(fmt::format("{} already exists: pass --resume to continue that sweep, or "
+                                 "choose another output",
+                                 fs::exists(output) ? output : parts.folder()));
+  if (fs::exists(output)) {
+    const SweepContents old = read_sweep_file(output);
+    if (old.header.grid_hash != grid.hash)
+      throw InputError(fmt::format("{} was made from another grid (hash {}, this grid {}): "
+                                   "resume it with the grid file it was made from",
+                                   output, old.header.grid_hash, grid.hash));
+    if (old.header.shard != header.shard)
+      throw InputError(
+          fmt::format("{} holds shard {}, not {}", output, old.header.shard, header.shard));
+    e.output_has_runs = hdf5::File::open(output).has_group("runs");
+    for (const TableRow& r : old.rows)
+      e.done[r.task] = Finished{r, e.output_has_runs && r.status != "failed"
                                        ? fmt::format("{}#{}", output, r.task)
                                        : std::string()};
-    }
-    if (fs::exists(parts)) {
-      const std::string marker = parts + "/grid_hash";
-      if (fs::exists(marker) && read_text(marker) != grid.hash)
-        throw InputError(fmt::format("{} holds runs of another grid: resume it with the grid "
-                                     "file it was made from",
-                                     parts));
-    }
   }
+  if (e.parts_existed) {
+    const std::optional<std::string> marker = parts.marker(grid_marker);
+    if (marker && *marker != grid.hash)
+      throw InputError(fmt::format("{} holds runs of another grid: resume it with the grid "
+                                   "file it was made from",
+                                   parts.folder()));
+  }
+  return e;
+}
 
-  // Parts are the record of every finished packing; leftovers of a write that a
-  // kill interrupted (a part's, or the output's during the final gather) are removed.
+// The parts are the record of every packing that ended; they win over the table's rows.
+void read_parts(const Grid& grid, const std::vector<Task>& tasks, const RunParts& parts,
+                std::map<std::size_t, Finished>& done) {
+  for (const Task& t : tasks) {
+    const FoundPart found = parts.find(grid_task_key(t.index));
+    if (found.state == FoundPart::State::Finished)
+      done[t.index] = Finished{row_from_result(t, read_run_file(found.path)), found.path};
+    else if (found.state == FoundPart::State::Failed)
+      done[t.index] = Finished{row_from_failure(t, grid, found.error), ""};
+  }
+}
+
+std::vector<TableRow> rows_in_order(const std::map<std::size_t, Finished>& done) {
+  std::vector<TableRow> rows;
+  for (const auto& [task, f] : done)
+    rows.push_back(f.row);
+  return rows;
+}
+
+std::size_t failed_count(const std::map<std::size_t, Finished>& done) {
+  std::size_t n = 0;
+  for (const auto& [task, f] : done)
+    n += f.row.status == "failed";
+  return n;
+}
+
+std::string describe(const Task& t, const Grid& grid) {
+  return fmt::format("task {} (delta {}, {} {}, seed {})", t.index, t.delta, grid.composition_key,
+                     t.composition, t.seed);
+}
+
+} // namespace
+
+SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
+                      const RunArgumentParser& parse) {
+  const auto start = std::chrono::steady_clock::now();
+  const SweepTasks selected = select_tasks(grid, options, parse);
+  const std::vector<Task>& tasks = selected.tasks;
+  const SweepHeader header{grid.text,
+                           grid.hash,
+                           grid.path,
+                           grid.backend,
+                           options.shard ? options.shard->spec() : "all",
+                           selected.grid_tasks};
+  const std::string& output = options.output;
+  const RunParts parts(sweep_parts_dir(output));
+  // Held to the end: a second sweep (or --resume) of this output is refused.
+  const OutputLock claim(output);
+  EarlierTry earlier = read_earlier_try(grid, options, header, parts);
+  std::map<std::size_t, Finished>& done = earlier.done;
+
+  // Leftovers of a write that a kill interrupted (a part's, or the output's during the final
+  // gather) are removed.
   remove_stale_temporaries(output);
-  if (parts_existed)
-    for (const auto& entry : fs::directory_iterator(parts)) {
-      const std::string name = entry.path().filename().string();
-      if (name.find(".tmp-") != std::string::npos) {
-        fs::remove(entry.path());
-        continue;
-      }
-      if (name.rfind("task-", 0) != 0)
-        continue;
-      const std::size_t task = std::stoul(name.substr(5, 6));
-      const auto it =
-          std::find_if(tasks.begin(), tasks.end(), [&](const Task& t) { return t.index == task; });
-      if (it == tasks.end())
-        continue;
-      if (name.ends_with(".failed"))
-        done[task] = Finished{row_from_failure(*it, grid, read_text(entry.path().string())), ""};
-      else if (name.ends_with(".h5"))
-        done[task] = Finished{row_from_result(*it, read_run_file(entry.path().string())),
-                              entry.path().string()};
-    }
+  parts.remove_temporaries();
+  if (earlier.parts_existed)
+    read_parts(grid, tasks, parts, done);
 
   std::vector<const Task*> todo;
+  std::vector<PoolTask> pool_tasks;
   for (const Task& t : tasks)
-    if (!done.count(t.index))
+    if (!done.count(t.index)) {
       todo.push_back(&t);
-  if (!todo.empty() && output_has_runs)
+      pool_tasks.push_back(
+          {&selected.specs.at(t.index), grid_task_key(t.index), describe(t, grid), "", 1.0});
+    }
+  if (!todo.empty() && earlier.output_has_runs)
     throw InputError(fmt::format("{} is a gathered (finished or merged) sweep file with tasks "
                                  "missing: rerun the missing tasks into a new file and merge",
                                  output));
   if (!todo.empty()) {
-    fs::create_directories(parts);
-    write_text_atomically(parts + "/grid_hash", grid.hash);
+    parts.create();
+    parts.write_marker(grid_marker, grid.hash);
   }
 
   SweepReport report;
   report.tasks = tasks.size();
   report.already_done = tasks.size() - todo.size();
-  auto say = [&](const std::string& line) {
-    if (options.progress)
-      options.progress(line);
+  PoolOptions pool;
+  pool.jobs = options.jobs;
+  pool.label = "sweep";
+  pool.scope = options.shard ? " in shard " + options.shard->spec() : "";
+  pool.total = tasks.size();
+  pool.already_done = report.already_done;
+  pool.already_failed = failed_count(done);
+  pool.progress = options.progress;
+  pool.on_count = options.on_count;
+  pool.on_ended = [&](const PoolOutcome& ended) {
+    const Task& task = *todo[ended.index];
+    done[task.index] = ended.result ? Finished{row_from_result(task, *ended.result), ended.part}
+                                    : Finished{row_from_failure(task, grid, ended.error), ""};
+    SweepHeader running = header;
+    running.gathered = false;
+    write_sweep_file(output, running, rows_in_order(done));
   };
-  if (options.on_count)
-    options.on_count(done.size(), tasks.size());
-  say(fmt::format("sweep: {} tasks{}, {} already done, {} to run on {} job(s)", tasks.size(),
-                  options.shard ? " in shard " + options.shard->spec() : "", report.already_done,
-                  todo.size(), options.jobs));
-
-  std::mutex lock; // HDF5 (a serial build) and the shared tables
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr fatal;
-  auto rows_in_order = [&] {
-    std::vector<TableRow> rows;
-    for (const auto& [task, f] : done)
-      rows.push_back(f.row);
-    return rows;
-  };
-  auto failed_count = [&] {
-    std::size_t n = 0;
-    for (const auto& [task, f] : done)
-      n += f.row.status == "failed";
-    return n;
-  };
-
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t k = next++;
-      if (k >= todo.size())
-        return;
-      {
-        std::lock_guard<std::mutex> g(lock);
-        if (fatal)
-          return;
-      }
-      const Task& task = *todo[k];
-      std::optional<RunResult> result;
-      std::string error;
-      try {
-        result = execute(specs.at(task.index));
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-      std::lock_guard<std::mutex> g(lock);
-      try {
-        if (result) {
-          const std::string path = part_path(parts, task.index);
-          write_run_file(path, *result);
-          done[task.index] = Finished{row_from_result(task, *result), path};
-        } else {
-          write_text_atomically(failure_path(parts, task.index), error);
-          done[task.index] = Finished{row_from_failure(task, grid, error), ""};
-        }
-        ++report.ran;
-        SweepHeader running = header;
-        running.gathered = false;
-        write_sweep_file(output, running, rows_in_order());
-        if (options.on_count)
-          options.on_count(done.size(), tasks.size());
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const std::size_t remaining = todo.size() - report.ran;
-        say(fmt::format("sweep: {}/{} done, {} failed, elapsed {}, ETA {}{}", done.size(),
-                        tasks.size(), failed_count(), progress_duration(elapsed),
-                        progress_duration(elapsed / static_cast<double>(report.ran) *
-                                          static_cast<double>(remaining)),
-                        error.empty()
-                            ? fmt::format("; last: task {} (delta {}, {} {}, seed {}): {}",
-                                          task.index, task.delta, grid.composition_key,
-                                          task.composition, task.seed, jamming_note(*result))
-                            : fmt::format(" (task {} failed: {})", task.index, error)));
-      } catch (...) {
-        fatal = std::current_exception();
-        return;
-      }
-    }
-  };
-
-  std::vector<std::thread> pool;
-  const std::size_t jobs = std::min(options.jobs, std::max<std::size_t>(todo.size(), 1));
-  for (std::size_t j = 0; j < jobs; ++j)
-    pool.emplace_back(worker);
-  for (auto& t : pool)
-    t.join();
-  if (fatal)
-    std::rethrow_exception(fatal);
+  report.ran = run_pool(pool_tasks, parts, pool).ran;
 
   // Everything is done: gather the runs into the output and drop the parts.
   std::vector<std::string> sources;
@@ -252,16 +216,16 @@ SweepReport run_sweep(const Grid& grid, const SweepOptions& options,
     sources.push_back(options.traces ? f.source : std::string());
   const bool any_source =
       std::any_of(sources.begin(), sources.end(), [](const std::string& s) { return !s.empty(); });
-  if (report.ran > 0 || parts_existed) {
-    write_sweep_file(output, header, rows_in_order(),
+  if (report.ran > 0 || earlier.parts_existed) {
+    write_sweep_file(output, header, rows_in_order(done),
                      any_source ? sources : std::vector<std::string>{});
-    fs::remove_all(parts);
+    fs::remove_all(parts.folder());
   }
-  report.failed = failed_count();
+  report.failed = failed_count(done);
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  say(fmt::format("sweep: ran {} task(s) this time, {} failed in all, {} wall", report.ran,
-                  report.failed, progress_duration(report.wall_seconds)));
+  if (options.progress)
+    options.progress(end_line("sweep", report.ran, report.failed, report.wall_seconds));
   return report;
 }
 

@@ -20,7 +20,7 @@ struct SweepOptions {
   std::optional<Shard> shard;
   bool traces = true; // store each run's traces and transition states in the output
   std::function<void(const std::string&)> progress;
-  // Called (under the runner's lock) with the finished and total task counts, at
+  // Called (under the pool's lock) with the finished and total task counts, at
   // the start and after every packing: what an interrupted sweep reports.
   std::function<void(std::size_t done, std::size_t total)> on_count;
 };
@@ -34,9 +34,10 @@ struct SweepReport {
 };
 
 // Runs every task of the grid (or of its shard) not yet finished, `jobs` at a
-// time. Each finished packing is written at once, atomically, to
-// OUTPUT.parts/task-NNNNNN.h5 and the table in OUTPUT is rewritten, so a kill at
-// any moment loses only the packings in flight; --resume picks up exactly those.
+// time, in the worker pool (sweeps/worker_pool.hpp). Each finished packing is written at
+// once, atomically, to OUTPUT.parts/task-NNNNNN.h5 (sweeps/run_parts.hpp) and the table in
+// OUTPUT is rewritten, so a kill at any moment loses only the packings in flight; --resume
+// picks up exactly those.
 // When every task is done the runs are gathered into OUTPUT and the parts removed.
 // Bad input (grid, arguments, resume onto another grid) throws InputError before
 // anything is written.
