@@ -1,6 +1,7 @@
 #include "fire/fire2.hpp"
 
 #include "fire/builtin_minimisers.hpp"
+#include "fire/stopping_rule.hpp"
 #include "packing/error.hpp"
 #include "packing/magnitude_key.hpp"
 #include "packing/pair_forces.hpp"
@@ -101,7 +102,7 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
   Packing& packing = landscape.packing();
   const std::size_t n = packing.size();
   const std::size_t dofs = 2 * n;
-  const double energy_floor = s.energy_floor_per_particle * static_cast<double>(n);
+  const StoppingRule stopping(s, n);
 
   MinimiserReport report;
   ForceSummary summary = landscape.evaluate(force_);
@@ -134,17 +135,10 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
       report.status = fmt::format("stopped: non-finite energy or force after {} steps", step);
       break;
     }
-    const double force_tolerance = force_tolerance_at(s, summary);
-    if (max_force2 < force_tolerance * force_tolerance) {
+    const StopTest stop = stopping.test_squared(summary, max_force2);
+    if (stop.converged()) {
       report.converged = true;
-      report.status =
-          fmt::format("converged: max force below {:.3g} after {} steps", force_tolerance, step);
-      break;
-    }
-    if (summary.energy < energy_floor) {
-      report.converged = true;
-      report.status = fmt::format("converged: energy per particle below {:.3g} after {} steps",
-                                  s.energy_floor_per_particle, step);
+      report.status = stopping.converged_status(stop, fmt::format("after {} steps", step));
       break;
     }
     if (step >= s.max_iterations) {

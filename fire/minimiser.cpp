@@ -1,32 +1,24 @@
 #include "fire/minimiser.hpp"
 
 #include "fire/builtin_minimisers.hpp"
-#include "packing/error.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
-#include <map>
-#include <mutex>
 
 namespace bijam {
 
 namespace {
 
-struct Registry {
-  Registry() {
-    for (auto* group : {&detail::fire2_minimisers, &detail::nlopt_minimisers})
-      for (auto& [name, factory] : (*group)())
-        factories.emplace(std::move(name), std::move(factory));
-  }
-  std::mutex mutex;
-  std::map<std::string, MinimiserFactory, std::less<>> factories;
-};
-
-// Built on first use, so a lookup from any static initialiser or thread finds
-// the built-in minimisers already there.
-Registry& registry() {
-  static Registry r;
+// Built on first use, so a lookup from any static initialiser or thread finds the built-in
+// minimisers already there.
+NamedRegistry<MinimiserFactory>& registry() {
+  static NamedRegistry<MinimiserFactory> r("minimiser", [] {
+    std::vector<detail::NamedFactory> all;
+    for (auto group : detail::builtin_minimiser_groups)
+      for (detail::NamedFactory& named : group())
+        all.push_back(std::move(named));
+    return all;
+  });
   return r;
 }
 
@@ -42,39 +34,15 @@ double force_tolerance_at(const MinimiserSettings& s, const ForceSummary& forces
 }
 
 bool register_minimiser(const std::string& name, MinimiserFactory factory) {
-  if (name.empty() || !factory)
-    return false;
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  return r.factories.emplace(name, std::move(factory)).second;
+  return factory && registry().add(name, std::move(factory));
 }
 
 std::unique_ptr<Minimiser> make_minimiser(std::string_view name) {
-  Registry& r = registry();
-  MinimiserFactory factory;
-  {
-    std::lock_guard lock(r.mutex);
-    const auto it = r.factories.find(name);
-    if (it != r.factories.end())
-      factory = it->second;
-  }
-  if (!factory) {
-    std::string allowed;
-    for (const std::string& n : minimiser_names())
-      allowed += (allowed.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("unknown minimiser '{}': allowed are {}", name, allowed));
-  }
-  return factory();
+  return registry().find(name)();
 }
 
 std::vector<std::string> minimiser_names() {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  std::vector<std::string> names;
-  names.reserve(r.factories.size());
-  for (const auto& entry : r.factories)
-    names.push_back(entry.first);
-  return names;
+  return registry().names();
 }
 
 double max_particle_force(const std::vector<double>& force) {

@@ -47,14 +47,18 @@ public:
   virtual MinimiserReport minimise(EnergyLandscape& landscape, const MinimiserSettings& s) = 0;
 };
 
-// Minimisers register themselves under a name, so adding one touches nothing else.
+// Minimisers are found by name in one registry (packing/named_registry.hpp): a built-in one
+// is its own file and one line in fire/builtin_minimisers.hpp, and register_minimiser adds
+// one at run time (false for an empty name or factory, or a taken name).
 using MinimiserFactory = std::function<std::unique_ptr<Minimiser>()>;
 bool register_minimiser(const std::string& name, MinimiserFactory factory);
-// Throws InputError naming the allowed minimisers for an unknown name.
+// Throws InputError "unknown minimiser 'x': allowed are a, b or c" for an unknown name.
 std::unique_ptr<Minimiser> make_minimiser(std::string_view name);
+// The built-in ones first, then those registered, in registration order.
 std::vector<std::string> minimiser_names();
 
-// The max_i |F_i| below which a state with these force totals is converged.
+// The max_i |F_i| below which a state with these force totals is converged (the stopping
+// rule, fire/stopping_rule.hpp, applies it).
 double force_tolerance_at(const MinimiserSettings& s, const ForceSummary& forces);
 
 // max_i |F_i| of an interleaved force vector.

@@ -1,6 +1,7 @@
 #include "fire/nlopt_minimiser.hpp"
 
 #include "fire/builtin_minimisers.hpp"
+#include "fire/stopping_rule.hpp"
 #include "packing/error.hpp"
 
 #include <algorithm>
@@ -32,8 +33,7 @@ nlopt::algorithm algorithm_of(NloptMethod m) {
 struct Objective {
   EnergyLandscape* landscape = nullptr;
   nlopt::opt* opt = nullptr;
-  const MinimiserSettings* settings = nullptr;
-  double energy_floor = 0.0; // total
+  const StoppingRule* stopping = nullptr;
   std::size_t max_evaluations = 0;
   // Luksan's codes stop once the largest gradient component is below a fixed
   // 1e-8, whatever the units: each start rescales the objective so that this
@@ -48,7 +48,7 @@ struct Objective {
   std::vector<double> best_pos;
   double best_energy = std::numeric_limits<double>::infinity();
   double best_max_force = std::numeric_limits<double>::infinity();
-  double best_tolerance = 0.0; // the force tolerance at best_pos
+  StopTest best_stop; // the stopping rule at best_pos (its force tolerance there)
   std::exception_ptr error;
 
   // Evaluates packing().pos and keeps it if it is the best point so far.
@@ -56,16 +56,15 @@ struct Objective {
     const ForceSummary s = landscape->evaluate(force);
     ++evaluations;
     const double max_force = max_particle_force(force);
-    const double tolerance = force_tolerance_at(*settings, s);
-    const bool meets = max_force < tolerance || s.energy < energy_floor;
+    const StopTest stop = stopping->test(s, max_force);
     // Line searches may probe further points after the stop was asked for; the
     // first converged point is the one returned.
-    if (!converged && (meets || s.energy < best_energy)) {
+    if (!converged && (stop.converged() || s.energy < best_energy)) {
       best_pos = landscape->packing().pos;
       best_energy = s.energy;
       best_max_force = max_force;
-      best_tolerance = tolerance;
-      converged = meets;
+      best_stop = stop;
+      converged = stop.converged();
     }
     return s.energy;
   }
@@ -122,10 +121,10 @@ std::string NloptMinimiser::name() const {
 MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const MinimiserSettings& s) {
   Packing& packing = landscape.packing();
   const std::size_t dofs = packing.pos.size();
+  const StoppingRule stopping(s, packing.size());
   Objective o;
   o.landscape = &landscape;
-  o.settings = &s;
-  o.energy_floor = s.energy_floor_per_particle * static_cast<double>(packing.size());
+  o.stopping = &stopping;
   o.max_evaluations = std::max<std::size_t>(s.max_iterations, 1);
   o.evaluate();
 
@@ -186,11 +185,7 @@ MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const Minim
   const std::string where = fmt::format("after {} evaluations in {} NLopt run(s), last stop {}",
                                         o.evaluations, runs, last_stop);
   if (o.converged)
-    report.status =
-        o.best_max_force < o.best_tolerance
-            ? fmt::format("converged: max force below {:.3g} {}", o.best_tolerance, where)
-            : fmt::format("converged: energy per particle below {:.3g} {}",
-                          s.energy_floor_per_particle, where);
+    report.status = stopping.converged_status(o.best_stop, where);
   else if (o.evaluations >= o.max_evaluations)
     report.status = fmt::format("not converged: reached the limit of {} evaluations, max force "
                                 "{:.3g} {}",
@@ -198,7 +193,7 @@ MinimiserReport NloptMinimiser::minimise(EnergyLandscape& landscape, const Minim
   else
     report.status = fmt::format("not converged: NLopt made no further progress, max force {:.3g} "
                                 "above {:.3g} {}",
-                                o.best_max_force, o.best_tolerance, where);
+                                o.best_max_force, o.best_stop.force_tolerance, where);
   return report;
 }
 
@@ -206,8 +201,9 @@ namespace detail {
 
 std::vector<NamedFactory> nlopt_minimisers() {
   std::vector<NamedFactory> out;
+  // By name, the order the registry has always listed them in.
   for (NloptMethod m :
-       {NloptMethod::Lbfgs, NloptMethod::TruncatedNewton, NloptMethod::Var2, NloptMethod::Var1}) {
+       {NloptMethod::Lbfgs, NloptMethod::TruncatedNewton, NloptMethod::Var1, NloptMethod::Var2}) {
     NloptMinimiser probe(m);
     out.emplace_back(probe.name(), [m] { return std::make_unique<NloptMinimiser>(m); });
   }

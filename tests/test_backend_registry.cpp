@@ -8,6 +8,7 @@
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
+#include "packing/named_registry.hpp"
 #include "packing/neighbour_list.hpp"
 #include "protocol/protocol_run.hpp"
 #include "sweeps/batch_runner.hpp"
@@ -134,9 +135,10 @@ TEST_CASE("a test-only backend registers by name and runs through execute()", "[
     find_backend("nope");
     FAIL("an unknown backend was found");
   } catch (const InputError& e) {
-    CHECK(std::string(e.what()).find("unknown backend 'nope': allowed are fire, dem") !=
-          std::string::npos);
-    CHECK(std::string(e.what()).find("affine") != std::string::npos);
+    // names_text's list: "fire, dem or affine" (and any other registered here).
+    CHECK(std::string(e.what()) == "unknown backend 'nope': allowed are " + names_text(names));
+    CHECK(std::string(e.what()).find("allowed are fire, dem") != std::string::npos);
+    CHECK(std::string(e.what()).find(" or ") != std::string::npos);
   }
 
   // Its settings parser, on a command line of its own.

@@ -132,7 +132,9 @@ TEST_CASE("every built-in minimiser is registered", "[fire][minimiser]") {
 TEST_CASE("an unknown minimiser is an input error naming the allowed ones", "[fire][minimiser]") {
   CHECK_THROWS_AS(make_minimiser("nope"), InputError);
   CHECK_THROWS_WITH(make_minimiser("nope"),
-                    Catch::Contains("nope") && Catch::Contains("fire") && Catch::Contains("lbfgs"));
+                    Catch::StartsWith("unknown minimiser 'nope': allowed are fire, lbfgs, "
+                                      "tnewton, var1") &&
+                        Catch::Contains(" or "));
 }
 
 TEST_CASE("minimisers can be added under a new name, not over an old one", "[fire][minimiser]") {
