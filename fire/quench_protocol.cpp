@@ -1,6 +1,11 @@
 #include "fire/quench_protocol.hpp"
 
+#include "fire/builtin_fire_protocols.hpp"
+#include "fire/second_transition.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fmt/format.h>
 
 namespace bijam {
@@ -57,5 +62,83 @@ QuenchBracket quench_bracket(QuasiStaticDriver& driver, RecordedBranch& walk,
     is_jammed = now;
   }
 }
+
+namespace {
+
+// The second transition: quasi-static compression of the J1 state (at index_j1 of the walk,
+// branches[0]) to phi_max, then the decompression protocol's n_S rule and bisection on that
+// branch.
+void compress_j1_state(FireRun& fire) {
+  const RunRequest& request = fire.request();
+  QuasiStaticDriver& driver = fire.driver;
+  Transitions& found = fire.result().transitions;
+  RecordedBranch up("compression");
+  driver.restore(fire.branches[0], found.index_j1);
+  up.add(fire.branches[0].trace.states[found.index_j1], fire.packing());
+  const double phi_j1_state = fire.branches[0].trace.states[found.index_j1].phi;
+  for (int k = 1;; ++k) {
+    const double phi = std::min(phi_j1_state + k * fire.settings.phi_step, request.phi_max);
+    up.add(driver.relax_at(phi), fire.packing());
+    if (phi >= request.phi_max)
+      break;
+  }
+  if (request.composition.n_small > 0)
+    refine_second_transition(driver, up, fire.locator, fire.settings.j2_resolution,
+                             [&](const std::string& line) { fire.say(line); });
+  const Transitions upper = locate_transitions(up.trace, fire.locator);
+  if (upper.index_j2) {
+    found.count = 2;
+    found.phi_j2 = upper.phi_j2;
+    found.index_j2 = upper.index_j2;
+    fire.sites.branch_j2 = 1;
+  }
+  fire.branches.push_back(std::move(up));
+}
+
+void quench_branches(FireRun& fire) {
+  const RunRequest& request = fire.request();
+  const FireSettings& s = fire.settings;
+  // Uniform random positions rescaled affinely are uniform random at phi0: the
+  // infinite-temperature quench of O'Hern et al., minimised where it starts.
+  RecordedBranch walk("quench");
+  walk.add(fire.driver.relax_at(request.phi0), fire.packing());
+  QuenchSteps qs;
+  qs.first_step = s.quench_step;
+  qs.resolution = s.j1_resolution;
+  qs.phi_low = request.phi_init;
+  qs.phi_high = request.phi_max;
+  qs.max_steps = s.quench_max_steps;
+  fire.say(fmt::format("fire: quench from phi = {:.4f}", request.phi0));
+  const QuenchBracket bracket = quench_bracket(
+      fire.driver, walk, qs, [&](const StateObservables& state) { return fire.rigid(state); });
+  fire.say(fmt::format("fire: quench {}", bracket.stop_reason));
+  fire.branches.push_back(std::move(walk));
+  RunResult& out = fire.result();
+  if (bracket.bracketed) {
+    out.transitions.count = 1;
+    out.transitions.phi_j1 = bracket.phi_j();
+    out.transitions.index_j1 = *bracket.index_jammed;
+  } else {
+    out.warnings.push_back("the quench did not bracket phi_J: " + bracket.stop_reason);
+  }
+  if (bracket.bracketed && s.quench_second_transition)
+    compress_j1_state(fire);
+}
+
+void record_quench_parameters(Parameters& p, const FireSettings& s) {
+  p.set("quench_step", s.quench_step);
+  p.set("quench_max_steps", static_cast<std::int64_t>(s.quench_max_steps));
+  p.set("quench_second_transition", s.quench_second_transition);
+}
+
+} // namespace
+
+namespace detail {
+
+NamedFireProtocol quench_protocol() {
+  return {fire_protocol_name(FireProtocol::Quench), {&quench_branches, &record_quench_parameters}};
+}
+
+} // namespace detail
 
 } // namespace bijam

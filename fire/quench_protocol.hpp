@@ -13,7 +13,10 @@
 // unjammed and decompressed when it is jammed, by a step that is halved at every
 // switch between the two, until the last jammed and the last unjammed packing
 // fractions lie closer than a resolution. Unlike the paper's protocol it never
-// visits phi far above phi_J, so it does not anneal the packing.
+// visits phi far above phi_J, so it does not anneal the packing. Its row of the FIRE
+// protocol table (`--protocol quench`, fire/fire_protocols.hpp) walks with quench_bracket from
+// a random start at phi0 and, above phi_J1, compresses the J1 state quasi-statically to
+// phi_max to look for the second transition.
 namespace bijam {
 
 struct QuenchSteps {
