@@ -120,11 +120,20 @@ bijam_library(backends bijam_fire bijam_dem)
 target_link_libraries(bijam_backends PRIVATE CLI11::CLI11)
 bijam_library(sweeps bijam_io bijam_backends tomlplusplus::tomlplusplus
               nlohmann_json::nlohmann_json)
-bijam_library(compare bijam_sweeps bijam_io GSL::gsl)
+# Plain statistics and fits (no bijam type but the error); what every report shares (the
+# folder rule, the gnuplot runner, the figure style, .dat files) and single-run pictures; the
+# diagram's analysis and report; the finite-size scaling study; and compare/, the design card's
+# comparison of the two backends (crosscheck, equivalence, strain-rate convergence).
+bijam_library(stats bijam_packing GSL::gsl)
+bijam_library(figures bijam_io)
+bijam_library(diagram bijam_stats bijam_figures bijam_sweeps)
+bijam_library(scaling bijam_stats bijam_figures bijam_io)
+bijam_library(compare bijam_stats bijam_figures bijam_dem)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(bijam ${app_sources})
-target_link_libraries(bijam PRIVATE bijam_sweeps bijam_compare CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bijam PRIVATE bijam_sweeps bijam_compare bijam_diagram bijam_scaling CLI11::CLI11
+                                    nlohmann_json::nlohmann_json)
 
 include(cmake/install.cmake)
 

@@ -2,7 +2,7 @@
 
 #include "app/figure_format_option.hpp"
 #include "app/output_rule.hpp"
-#include "compare/diagram_report.hpp"
+#include "diagram/diagram_report.hpp"
 #include "io/hdf5_file.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"

@@ -6,8 +6,8 @@
 #include "app/result_side.hpp"
 #include "compare/equivalence.hpp"
 #include "compare/equivalence_report.hpp"
-#include "compare/render.hpp"
-#include "compare/report_folder.hpp"
+#include "figures/render.hpp"
+#include "figures/report_folder.hpp"
 #include "packing/error.hpp"
 
 #include <fmt/format.h>

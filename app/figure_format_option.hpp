@@ -1,6 +1,6 @@
 #pragma once
 
-#include "compare/figure_style.hpp"
+#include "figures/figure_style.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,11 +1,11 @@
 #include "app/output_rule.hpp"
 
 #include "compare/convergence_file.hpp"
-#include "compare/scaling_file.hpp"
 #include "io/analysis_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
+#include "scaling/scaling_file.hpp"
 #include "sweeps/sweep_file.hpp"
 
 #include <cstring>

@@ -5,7 +5,7 @@
 #include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "backbone/transitions.hpp"
-#include "compare/render.hpp"
+#include "figures/render.hpp"
 #include "io/analysis_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_record.hpp"

@@ -1,7 +1,7 @@
 #include "app/study_arguments.hpp"
 
-#include "compare/render.hpp"
-#include "compare/report_folder.hpp"
+#include "figures/render.hpp"
+#include "figures/report_folder.hpp"
 #include "packing/error.hpp"
 
 #include <charconv>

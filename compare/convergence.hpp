@@ -2,10 +2,10 @@
 
 #include "backbone/run_result.hpp"
 #include "compare/count_trend.hpp"
-#include "compare/rate_fit.hpp"
-#include "compare/seed_stat.hpp"
 #include "io/run_record.hpp"
 #include "packing/composition.hpp"
+#include "stats/rate_fit.hpp"
+#include "stats/seed_stat.hpp"
 
 #include <cstddef>
 #include <cstdint>

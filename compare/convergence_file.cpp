@@ -1,8 +1,8 @@
 #include "compare/convergence_file.hpp"
 
-#include "compare/study_table_docs.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_record.hpp"
+#include "io/study_table_docs.hpp"
 #include "packing/version.hpp"
 
 #include <cmath>

@@ -1,9 +1,10 @@
 #include "compare/convergence_report.hpp"
 
-#include "compare/dat_file.hpp"
-#include "compare/render.hpp"
-#include "compare/report_folder.hpp"
 #include "dem/damping_regime.hpp"
+#include "figures/dat_file.hpp"
+#include "figures/number_text.hpp"
+#include "figures/render.hpp"
+#include "figures/report_folder.hpp"
 #include "packing/version.hpp"
 
 #include <algorithm>
@@ -21,10 +22,7 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 std::string pm(double x, double e, int digits = 5) {
-  if (!std::isfinite(x))
-    return "–";
-  return std::isfinite(e) ? fmt::format("{:.{}f} ± {:.{}f}", x, digits, e, digits)
-                          : fmt::format("{:.{}f}", x, digits);
+  return with_error(x, e, digits);
 }
 
 // A seed mean: one value has no spread to show.
@@ -33,9 +31,7 @@ std::string mean_sd(const SeedStat& s) {
 }
 
 std::string signed_pm(double x, double e, int digits = 5) {
-  if (!std::isfinite(x))
-    return "–";
-  return fmt::format("{:+.{}f} ± {:.{}f}", x, digits, e, digits);
+  return with_error(x, e, digits, Sign::Always);
 }
 
 // --- the table ------------------------------------------------------------------------

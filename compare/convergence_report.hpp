@@ -1,7 +1,7 @@
 #pragma once
 
 #include "compare/convergence.hpp"
-#include "compare/figure_style.hpp"
+#include "figures/figure_style.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,7 +1,7 @@
 #include "compare/count_trend.hpp"
 
 #include "compare/convergence.hpp"
-#include "compare/sign_test.hpp"
+#include "stats/sign_test.hpp"
 
 #include <algorithm>
 #include <cmath>

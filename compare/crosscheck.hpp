@@ -1,6 +1,6 @@
 #pragma once
 
-#include "compare/seed_stat.hpp"
+#include "stats/seed_stat.hpp"
 
 #include <cstddef>
 #include <cstdint>

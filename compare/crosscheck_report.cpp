@@ -1,9 +1,9 @@
 #include "compare/crosscheck_report.hpp"
 
-#include "compare/dat_file.hpp"
-#include "compare/figure_style.hpp"
-#include "compare/render.hpp"
-#include "compare/report_folder.hpp"
+#include "figures/dat_file.hpp"
+#include "figures/figure_style.hpp"
+#include "figures/render.hpp"
+#include "figures/report_folder.hpp"
 #include "packing/version.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "compare/equivalence.hpp"
 
-#include "compare/sign_test.hpp"
+#include "stats/sign_test.hpp"
 
 #include <algorithm>
 #include <cmath>

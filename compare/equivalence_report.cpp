@@ -1,8 +1,9 @@
 #include "compare/equivalence_report.hpp"
 
-#include "compare/figure_style.hpp"
-#include "compare/render.hpp"
-#include "compare/report_folder.hpp"
+#include "figures/figure_style.hpp"
+#include "figures/number_text.hpp"
+#include "figures/render.hpp"
+#include "figures/report_folder.hpp"
 #include "packing/version.hpp"
 
 #include <cmath>
@@ -32,8 +33,7 @@ std::string diff_cell(const std::optional<CrosscheckPoint>& p, bool j2, const Re
     return fmt::format("{:+.4f} (1 seed)", d.value);
   // Sides with different seeds: the difference of the means, its error from the
   // seed-to-seed spreads.
-  return d.pairs == 0 ? fmt::format("{:+.4f} ± {:.4f} (unpaired)", d.value, error)
-                      : fmt::format("{:+.4f} ± {:.4f}", d.value, error);
+  return with_error(d.value, error, 4, Sign::Always) + (d.pairs == 0 ? " (unpaired)" : "");
 }
 
 std::string fire_cell(const EquivalencePoint& p) {
@@ -41,8 +41,7 @@ std::string fire_cell(const EquivalencePoint& p) {
   if (!cp || cp->b.j1.count == 0)
     return "–";
   const SeedStat& s = cp->b.j1;
-  return s.count > 1 ? fmt::format("{:.4f} ± {:.4f}", s.mean, s.sem)
-                     : fmt::format("{:.4f} (1 run)", s.mean);
+  return s.count > 1 ? with_error(s.mean, s.sem, 4) : fmt::format("{:.4f} (1 run)", s.mean);
 }
 
 std::string counts_cell(const EquivalencePoint& p) {

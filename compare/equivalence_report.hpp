@@ -2,7 +2,7 @@
 
 #include "compare/crosscheck.hpp"
 #include "compare/equivalence.hpp"
-#include "compare/figure_style.hpp"
+#include "figures/figure_style.hpp"
 
 #include <filesystem>
 #include <string>

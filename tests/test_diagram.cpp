@@ -1,10 +1,10 @@
 // The diagram's numerics on surfaces and diagrams whose answers are known: the order of
 // the interpolation, the filling of missing grid points, the emerging-point and extremum
 // finders, Furnas' limits and the f_n conversion.
-#include "compare/diagram_features.hpp"
-#include "compare/diagram_surface.hpp"
+#include "diagram/diagram_features.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
+#include "stats/diagram_surface.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -288,9 +288,11 @@ TEST_CASE("bad diagram input is refused and leaves no report", "[diagram][cli]")
   write(fake, "#!/bin/sh\nif [ \"$1\" = --version ]; then echo 'gnuplot 0.0'; exit 0; fi\n"
               "echo \"line 3: unknown command\" >&2\nexit 1\n");
   ::chmod(fake.c_str(), 0755);
+  // Not bad input but a failure of the figure runner: exit status 1, gnuplot's own message.
   CHECK(run("diagram " + sweep + " -o " + (w / "r2") + " --gnuplot " + fake + quick, nullptr,
-            &err) == 2);
+            &err) == 1);
   CHECK_THAT(err, Catch::Contains("gnuplot failed on"));
+  CHECK_THAT(err, Catch::Contains("unknown command"));
   CHECK_FALSE(fs::exists(w / "r2"));
   // A report's parent folder must exist, as every output's.
   CHECK(run("diagram " + sweep + " -o " + (w / "nested/r") + quick, nullptr, &err) == 2);
@@ -300,7 +302,7 @@ TEST_CASE("bad diagram input is refused and leaves no report", "[diagram][cli]")
   // A failure over an earlier report leaves that report as it was.
   REQUIRE(run("diagram " + sweep + " -o " + (w / "r") + quick) == 0);
   const std::string before = read(w / "r/report.md");
-  CHECK(run("diagram " + sweep + " -o " + (w / "r") + " --gnuplot " + fake + quick) == 2);
+  CHECK(run("diagram " + sweep + " -o " + (w / "r") + " --gnuplot " + fake + quick) == 1);
   CHECK(read(w / "r/report.md") == before);
   CHECK(fs::exists(w / "r/fig1c_map.png"));
 

@@ -1,6 +1,6 @@
 // The equivalence verdicts on hand-made sides, where every difference is known.
 #include "compare/equivalence.hpp"
-#include "compare/sign_test.hpp"
+#include "stats/sign_test.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

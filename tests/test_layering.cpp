@@ -95,9 +95,12 @@ TEST_CASE("the includes follow the link graph of CMakeLists.txt, one way", "[lay
   const auto links = link_graph(slurp(root / "CMakeLists.txt"));
   // The rooms as README's layout table names them; each must be in the build. From
   // the bottom: packing, backbone, protocol (the skeleton), fire and dem, backends
-  // (registry, RunSpec, execute); io beside them on backbone; sweeps, compare, app.
-  const std::set<std::string> folders = {"packing", "backbone", "protocol", "io",      "fire",
-                                         "dem",     "backends", "sweeps",   "compare", "app"};
+  // (registry, RunSpec, execute); io beside them on backbone; stats (on packing) and
+  // figures (on io); sweeps; compare, diagram and scaling; app.
+  const std::set<std::string> folders = {"packing", "backbone", "protocol", "io",
+                                         "fire",    "dem",      "backends", "sweeps",
+                                         "stats",   "figures",  "compare",  "diagram",
+                                         "scaling", "app"};
   for (const std::string& f : folders) {
     INFO(f);
     REQUIRE(links.count(f) == 1);

@@ -1,6 +1,7 @@
 #include "packing/named_registry.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <string>
 #include <thread>
@@ -53,7 +54,7 @@ TEST_CASE("entries added from several threads are all kept") {
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([&r, t] {
       for (int k = 0; k < 50; ++k)
-        r.add("w" + std::to_string(t) + "-" + std::to_string(k), k);
+        r.add(fmt::format("w{}-{}", t, k), k);
     });
   for (auto& th : threads)
     th.join();

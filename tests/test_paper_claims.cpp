@@ -1,8 +1,8 @@
 // The paper's claims as checks, on synthetic diagrams on the paper's own 16 x 20 grid whose
 // answers are known: one built so that every claim holds, and for each claim an edit of it
 // that breaks exactly that claim; grids that lack a claim's region make it untestable.
-#include "compare/diagram_analysis.hpp"
-#include "compare/paper_claims.hpp"
+#include "diagram/diagram_analysis.hpp"
+#include "diagram/paper_claims.hpp"
 #include "packing/composition.hpp"
 
 #include <catch2/catch.hpp>

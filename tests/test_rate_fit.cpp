@@ -1,7 +1,7 @@
 // The rate fit of `bijam converge` on synthetic data whose answer is known: a power law
 // towards a limit (recovered), a logarithmic drift (no limit, the slope reported), flat
 // data (no rate dependence, the mean is the limit) and too few rates.
-#include "compare/rate_fit.hpp"
+#include "stats/rate_fit.hpp"
 
 #include <catch2/catch.hpp>
 

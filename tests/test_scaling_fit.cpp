@@ -1,6 +1,6 @@
 // The fits of bijam scaling on data whose answer is known exactly.
-#include "compare/scaling_fit.hpp"
 #include "fire/response_curve.hpp"
+#include "stats/scaling_fit.hpp"
 
 #include <catch2/catch.hpp>
 

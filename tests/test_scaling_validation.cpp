@@ -2,9 +2,9 @@
 // quench protocol's phi_J(N -> inf) for the 50:50 mixture, the critical exponents above
 // J1, and what the second transition shows. Sized to run in a few minutes on two cores;
 // the full measurement is `bijam scaling` (docs/validation.md, "Finite-size and critical scaling").
-#include "compare/scaling.hpp"
 #include "fire/fire_backend.hpp"
 #include "mixture_support.hpp"
+#include "scaling/scaling.hpp"
 
 #include <catch2/catch.hpp>
 

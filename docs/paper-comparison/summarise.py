@@ -78,7 +78,7 @@ def claims_section(data):
             c = j["paper_claims"][k]
             cells.append(f"**{c['verdict']}**: {c['measured']}".replace("|", "\\|"))
         s += f"| `{cid}` | {statement} | " + " | ".join(cells) + " |\n"
-    s += "\nThe operational tests (thresholds fixed before any data, `compare/paper_claims.hpp`):\n\n"
+    s += "\nThe operational tests (thresholds fixed before any data, `diagram/paper_claims.hpp`):\n\n"
     for c in loaded[0][2]["paper_claims"]:
         s += f"- `{c['id']}`: {c['test']}\n"
     s += "\n### Verdicts that change under the other definitions\n\n"
