@@ -19,13 +19,14 @@ mkdir -p "$study"
 cd "$study"
 
 # The paper's grid by DEM (seed 1 at all 320 points) in 8 shards; seeds 2-3 on the corner
-# delta <= 0.4, X_S <= 0.3 in 2; FIRE on the corner, seeds 1-3, in 3 (shard k = seed k); FIRE
-# on the equivalence grid at N = 1000, seeds 1 and 5 (shard 1 of 4).
+# delta <= 0.4, X_S <= 0.3 in 2 and along the valley delta >= 0.65 in 2; FIRE on the corner,
+# seeds 1-3, in 3 (shard k = seed k); FIRE on the equivalence grid at N = 1000 in 4.
 parts=()
 for k in 1 2 3 4 5 6 7 8; do parts+=("paper-dem paper-dem $k/8"); done
 for k in 1 2; do parts+=("paper-dem-corner paper-dem-corner $k/2"); done
 for k in 1 2 3; do parts+=("paper-fire-corner paper-fire-corner $k/3"); done
-parts+=("crosscheck/fire crosscheck-fire 1/4")
+for k in 1 2 3 4; do parts+=("crosscheck/fire crosscheck-fire $k/4"); done
+for k in 1 2; do parts+=("paper-dem-valley paper-dem-valley $k/2"); done
 
 # The rate study: paper damping at four corner points, N = 1000, eight seeds, four rates (five
 # at the first two); and N = 5000 at two of them.
@@ -70,12 +71,12 @@ merge() { # output inputs...
   # shellcheck disable=SC2086
   "$bijam" merge "$out" $have >/dev/null
 }
-for grid in paper-dem paper-dem-corner paper-fire-corner; do
+for grid in paper-dem paper-dem-corner paper-dem-valley paper-fire-corner; do
   if merge "$grid.h5" "$grid"-[0-9].h5; then
     "$bijam" table "$grid.h5" --csv >"$data/$grid.csv"
   fi
 done
-if merge crosscheck-fire.h5 crosscheck-fire-1.h5; then
+if merge crosscheck-fire.h5 crosscheck-fire-[0-9].h5; then
   "$bijam" table crosscheck-fire.h5 --csv >"$data/crosscheck-fire.csv"
 fi
 
@@ -88,7 +89,9 @@ report() { # name inputs...
   cp "$name/fig2_fractions.png" "$here/$name-fig2.png"
   cp "$name/report.md" "$data/$name-report.md"
 }
-[ -f paper-dem.h5 ] && report dem5000 paper-dem.h5 $( [ -f paper-dem-corner.h5 ] && echo paper-dem-corner.h5)
+[ -f paper-dem.h5 ] && report dem5000 paper-dem.h5 $(for g in paper-dem-corner paper-dem-valley; do
+  [ -f $g.h5 ] && echo $g.h5
+done)
 [ -f paper-fire-corner.h5 ] && report fire5000-corner paper-fire-corner.h5
 [ -f crosscheck-fire.h5 ] && report fire1000 crosscheck-fire.h5
 
