@@ -42,7 +42,7 @@ DemBranches compact_relax_compress_decompress(DemRun& dem) {
 
 } // namespace
 
-DemProtocol decompress_protocol() {
+DemProtocol dem_decompress_protocol() {
   return {"the paper's four stages: compact to phi0, relax, compress to phi_max, decompress "
           "slower; the transitions read on the decompression",
           compact_relax_compress_decompress};

@@ -43,6 +43,9 @@ std::vector<double> momentum_free_velocities(const Packing& packing, double v0,
   return vel;
 }
 
+// The velocities are drawn from the packing before it moves into the system, in that
+// order (the arguments of one constructor call could be evaluated in either); `dem` is
+// read only for the members declared before its system.
 DemSystem make_system(Packing& packing, const DemRun& dem) {
   std::vector<double> vel =
       momentum_free_velocities(packing, dem.settings.v0 / dem.tc, dem.request.seed);
