@@ -130,10 +130,19 @@ bijam_library(diagram bijam_stats bijam_figures bijam_sweeps)
 bijam_library(scaling bijam_stats bijam_figures bijam_io)
 bijam_library(compare bijam_stats bijam_figures bijam_dem)
 
+# The command line: every command and the dispatcher (app/*.cpp but main.cpp) in one library,
+# bijam_app, so that a test can run the dispatcher in-process with a command of its own; the
+# executable is main.cpp on it. The executable's link line below is app/'s place in the graph
+# (tests/test_layering.cpp reads it); the library links what it lists, read back from it.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(bijam ${app_sources})
+list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+add_executable(bijam app/main.cpp)
 target_link_libraries(bijam PRIVATE bijam_sweeps bijam_compare bijam_diagram bijam_scaling CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
+get_target_property(bijam_app_links bijam LINK_LIBRARIES)
+add_library(bijam_app STATIC ${app_sources})
+target_link_libraries(bijam_app PUBLIC ${bijam_app_links})
+target_link_libraries(bijam PRIVATE bijam_app)
 
 include(cmake/install.cmake)
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/command.hpp"
 #include "app/output_flags.hpp"
 #include "backbone/run_request.hpp"
 #include "backbone/transitions.hpp"
@@ -16,11 +17,11 @@ namespace bijam::app {
 // the backbone under both rules, n_L and n_S, the virial pressure and Maxwell's
 // count of a packing from a LAMMPS data file or dump, an extended XYZ file, or a
 // stored state of a bijam run, sweep task or analysis.
-class AnalyseCommand {
+class AnalyseCommand : public Command {
 public:
   explicit AnalyseCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/command.hpp"
 #include "app/output_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -10,11 +11,11 @@ namespace bijam::app {
 
 // `bijam compare A B -o REPORT/ [--format png|pdf|svg]`: two sweep or run files (one per backend,
 // say) at the grid points they share: phi_J1 and phi_J2 differences and transition counts.
-class CompareCommand {
+class CompareCommand : public Command {
 public:
   explicit CompareCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/command.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstddef>
@@ -12,12 +14,12 @@ namespace bijam::app {
 //  [--resume] [--json]
 //  [any other `bijam run` option]`: DEM at each rate in each damping regime and FIRE,
 // per seed, on the same initial disks; fits, verdicts, OUT.h5 and a report folder.
-class ConvergeCommand {
+class ConvergeCommand : public Command {
 public:
   explicit ConvergeCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
+  CLI::App* command() const override { return command_; }
   // Exit status 0, or 3 when some run failed or did not converge (said in the output).
-  int execute() const;
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/command.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <optional>
@@ -11,11 +13,11 @@ namespace bijam::app {
 // `bijam diagram SWEEP.h5 [MORE.h5 ...] -o REPORT/ [--phi-mono X] [--gnuplot PROGRAM]
 // [--resolution N] [--format png|pdf|svg] [--json]`: more sweeps of the same backend, law and N add
 // realisations.
-class DiagramCommand {
+class DiagramCommand : public Command {
 public:
   explicit DiagramCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/command.hpp"
 #include "app/output_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -11,11 +12,11 @@ namespace bijam::app {
 
 // `bijam equivalence FIRE.h5 DEM_OVERDAMPED.h5 [DEM_PAPER.h5] -o REPORT [--format F]`: the
 // equivalence map of slow DEM and energy minimisation (sweeps/crosscheck/*.toml).
-class EquivalenceCommand {
+class EquivalenceCommand : public Command {
 public:
   explicit EquivalenceCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

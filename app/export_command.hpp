@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/command.hpp"
 #include "app/output_flags.hpp"
 #include "app/state_input.hpp"
 
@@ -10,11 +11,11 @@
 namespace bijam::app {
 
 // `bijam export RUN.h5 [--state J1|J2] [--format lammps-dump|lammps-data|xyz] -o FILE`
-class ExportCommand {
+class ExportCommand : public Command {
 public:
   explicit ExportCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/command.hpp"
+
 #include "backbone/reanalysis.hpp"
 
 #include <CLI/CLI.hpp>
@@ -12,11 +14,11 @@ namespace bijam::app {
 // [--ns-threshold ...] [--min-gap ...] [--min-rise ...] [--ns1-window ...] [--json]`:
 // the transitions of a run or a sweep located again on its stored states under
 // other definitions, without re-simulating.
-class ReanalyseCommand {
+class ReanalyseCommand : public Command {
 public:
   explicit ReanalyseCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   int reanalyse_convergence(const ReanalysisChoice& choice) const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/command.hpp"
 #include "app/output_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -9,11 +10,11 @@
 namespace bijam::app {
 
 // `bijam render RUN.h5 [--state J1|J2 | --fractions] [--format png|pdf|svg] -o PICTURE`
-class RenderCommand {
+class RenderCommand : public Command {
 public:
   explicit RenderCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

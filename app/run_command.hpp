@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/command.hpp"
+
 #include "backends/run_spec.hpp"
 
 #include <CLI/CLI.hpp>
@@ -59,13 +61,13 @@ private:
 RunSpec run_spec_from_arguments(const std::vector<std::string>& arguments);
 
 // `bijam run`: the physics options plus output, format and progress.
-class RunCommand {
+class RunCommand : public Command {
 public:
   explicit RunCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
+  CLI::App* command() const override { return command_; }
   // Validates, checks the output can be written, runs, reports, writes. Returns the
   // exit status: 0, or 3 when some minimisation or stage did not converge.
-  int execute() const;
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/command.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstddef>
@@ -13,12 +15,12 @@ namespace bijam::app {
 //  over N,
 // seeds and protocols with fresh minimisations above each transition; phi_J(N) and its
 // N -> infinity fits, the exponents above each transition, OUT.h5 and a report folder.
-class ScalingCommand {
+class ScalingCommand : public Command {
 public:
   explicit ScalingCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
+  CLI::App* command() const override { return command_; }
   // Exit status 0, or 3 when some run failed or did not converge (said in the output).
-  int execute() const;
+  int execute() const override;
 
 private:
   CLI::App* command_;

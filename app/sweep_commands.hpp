@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/command.hpp"
 #include "app/output_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -11,11 +12,11 @@
 namespace bijam::app {
 
 // `bijam sweep GRID -o OUT [--jobs J] [--resume] [--shard K/N] [--no-traces]`
-class SweepCommand {
+class SweepCommand : public Command {
 public:
   explicit SweepCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;
@@ -26,11 +27,11 @@ private:
 };
 
 // `bijam merge OUT IN...`
-class MergeCommand {
+class MergeCommand : public Command {
 public:
   explicit MergeCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;
@@ -41,11 +42,11 @@ private:
 };
 
 // `bijam table FILE [--csv | --json] [--average]`
-class TableCommand {
+class TableCommand : public Command {
 public:
   explicit TableCommand(CLI::App& parent);
-  CLI::App* command() const { return command_; }
-  int execute() const;
+  CLI::App* command() const override { return command_; }
+  int execute() const override;
 
 private:
   CLI::App* command_;

@@ -9,8 +9,8 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:bijam_catch_main>)
-  target_link_libraries(${name} PRIVATE bijam_sweeps bijam_compare bijam_diagram bijam_scaling
-                                        Catch2::Catch2)
+  target_link_libraries(${name} PRIVATE bijam_app bijam_sweeps bijam_compare bijam_diagram
+                                        bijam_scaling Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE BIJAM_EXECUTABLE="$<TARGET_FILE:bijam>"
                                              BIJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name MATCHES "_cli$")
