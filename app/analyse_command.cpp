@@ -39,9 +39,8 @@ struct Input {
 };
 
 std::string format_of(const std::string& path) {
-  ConfigurationFormat f{};
-  if (configuration_format_from_extension(path, f))
-    return configuration_format_name(f);
+  if (const auto by_extension = configuration_format_from_extension(path))
+    return *by_extension;
   return "configuration (format read from its content)";
 }
 

@@ -3,6 +3,7 @@
 #include "app/output_flags.hpp"
 #include "app/output_rule.hpp"
 #include "io/atomic_file.hpp"
+#include "io/configuration_formats.hpp"
 #include "io/configuration_io.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
@@ -25,10 +26,10 @@ ExportCommand::ExportCommand(CLI::App& parent) {
   command_->add_option("--state", state_,
                        "the state: J1 or J2 of a run (default J1); input or minimised of an "
                        "analysis file (bijam analyse -o; default: its last)");
-  command_->add_option("--format", format_,
-                       configuration_format_names.names_text() +
-                           " (default: from the extension of -o: .dump .lammpstrj, .data .lmp, "
-                           ".xyz .extxyz)");
+  command_->add_option(
+      "--format", format_,
+      configuration_formats().names_text() +
+          " (default: from the extension of -o: " + configuration_extensions_text() + ")");
   command_->add_option("-o,--output", output_, "the configuration file to write")->required();
   add_force_flag(*command_, force_);
   add_output_flags(*command_, output_flags_);
@@ -36,13 +37,15 @@ ExportCommand::ExportCommand(CLI::App& parent) {
 }
 
 int ExportCommand::execute() const {
-  ConfigurationFormat format{};
+  std::string format;
   if (!format_.empty())
     format = configuration_format_from_name(format_);
-  else if (!configuration_format_from_extension(output_, format))
+  else if (const auto by_extension = configuration_format_from_extension(output_))
+    format = *by_extension;
+  else
     throw InputError(fmt::format("no --format given and the extension of '{}' names none: give "
-                                 "--format lammps-dump, lammps-data or xyz",
-                                 output_));
+                                 "--format {}",
+                                 output_, configuration_formats().names_text()));
   check_output(output_, OutputKind::Configuration, {input_}, force_);
   const NamedState named = read_named_state(input_, state_, task_opt_, task_);
   const FullState& s = named.state;
@@ -55,10 +58,9 @@ int ExportCommand::execute() const {
   write_configuration_file(output_, s.packing, format, labels);
   print_result(output_flags_,
                fmt::format("wrote state {} of {} (N = {}, phi = {:.6f}) to {} as {}\n", named.name,
-                           input_, s.packing.size(), s.packing.phi(), output_,
-                           configuration_format_name(format)),
+                           input_, s.packing.size(), s.packing.phi(), output_, format),
                {{"output", output_},
-                {"format", configuration_format_name(format)},
+                {"format", format},
                 {"input", input_},
                 {"state", named.name},
                 {"N", s.packing.size()},

@@ -3,6 +3,7 @@
 #include "compare/convergence_file.hpp"
 #include "io/analysis_file.hpp"
 #include "io/atomic_file.hpp"
+#include "io/configuration_io.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "scaling/scaling_file.hpp"
@@ -38,19 +39,7 @@ bool is_run_file(const std::string& path) {
 
 // The first lines bijam's configuration writers produce (configuration_io.cpp).
 bool is_configuration_file(const std::string& path) {
-  const std::string head = head_of(path, 4096);
-  if (head.rfind("LAMMPS data file from bijam", 0) == 0)
-    return true;
-  if (head.rfind("ITEM: TIMESTEP\n", 0) == 0 &&
-      head.find("ITEM: ATOMS id type x y z radius") != std::string::npos)
-    return true;
-  const auto eol = head.find('\n');
-  if (eol == std::string::npos)
-    return false;
-  const std::string comment = head.substr(eol + 1, head.find('\n', eol + 1) - eol - 1);
-  // Exports before program=bijam was written began with this column list.
-  return comment.find(" program=bijam") != std::string::npos ||
-         comment.find("Properties=species:S:1:pos:R:3:radius:R:1") != std::string::npos;
+  return is_bijam_configuration(head_of(path, 4096));
 }
 
 bool is_bijam_script(const std::string& path) {

@@ -6,6 +6,7 @@
 #include "io/input_file.hpp"
 #include "packing/error.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -25,47 +26,76 @@ void check_labels(const Packing& p, const DiskLabels& labels) {
                                  labels.z.size(), labels.cls.size(), p.size()));
 }
 
+// The format of a file no extension names: the first format that recognises its first
+// non-blank line, else the one assumed otherwise. Leaves `in` at its start.
+std::string format_from_content(std::istream& in, const std::string& path) {
+  std::string first;
+  while (std::getline(in, first) && blank(first)) {
+  }
+  in.clear();
+  in.seekg(0);
+  const auto entries = configuration_formats().entries();
+  for (const auto& [name, entry] : entries)
+    if (!entry->assumed_otherwise && entry->recognises && entry->recognises(first))
+      return name;
+  for (const auto& [name, entry] : entries)
+    if (entry->assumed_otherwise)
+      return name;
+  throw InputError(fmt::format("cannot tell the format of configuration '{}' from its content: "
+                               "give it one of the extensions {}",
+                               path, configuration_extensions_text()));
+}
+
 } // namespace
 
 std::string configuration_format_name(ConfigurationFormat format) {
   return configuration_format_names.name(format);
 }
 
-ConfigurationFormat configuration_format_from_name(std::string_view name) {
-  return configuration_format_names.parse(name, "configuration format");
+std::string configuration_format_from_name(std::string_view name) {
+  configuration_formats().find(name);
+  return std::string(name);
 }
 
-bool configuration_format_from_extension(const std::string& path, ConfigurationFormat& format) {
+std::optional<std::string> configuration_format_from_extension(const std::string& path) {
   const std::string ext = lower(std::filesystem::path(path).extension().string());
-  if (ext == ".dump" || ext == ".lammpstrj")
-    format = ConfigurationFormat::LammpsDump;
-  else if (ext == ".data" || ext == ".lmp")
-    format = ConfigurationFormat::LammpsData;
-  else if (ext == ".xyz" || ext == ".extxyz")
-    format = ConfigurationFormat::ExtendedXyz;
-  else
-    return false;
-  return true;
+  for (const auto& [name, entry] : configuration_formats().entries())
+    if (std::find(entry->extensions.begin(), entry->extensions.end(), ext) !=
+        entry->extensions.end())
+      return name;
+  return std::nullopt;
 }
 
-void write_configuration(std::ostream& out, const Packing& p, ConfigurationFormat format,
-                         const DiskLabels& labels) {
-  check_labels(p, labels);
-  switch (format) {
-  case ConfigurationFormat::LammpsDump:
-    write_lammps_dump(out, p, labels);
-    break;
-  case ConfigurationFormat::LammpsData:
-    write_lammps_data(out, p);
-    break;
-  case ConfigurationFormat::ExtendedXyz:
-    write_extended_xyz(out, p, labels);
-    break;
+std::string configuration_extensions_text() {
+  std::string out;
+  for (const auto& [name, entry] : configuration_formats().entries()) {
+    if (entry->extensions.empty())
+      continue;
+    std::string own;
+    for (const std::string& ext : entry->extensions)
+      own += (own.empty() ? "" : " ") + ext;
+    out += (out.empty() ? "" : ", ") + own;
   }
+  return out;
 }
 
-void write_configuration_file(const std::string& path, const Packing& p, ConfigurationFormat format,
-                              const DiskLabels& labels) {
+bool is_bijam_configuration(const std::string& head) {
+  for (const auto& [name, entry] : configuration_formats().entries())
+    if (entry->is_bijam_export && entry->is_bijam_export(head))
+      return true;
+  return false;
+}
+
+void write_configuration(std::ostream& out, const Packing& p, const ConfigurationFormatName& format,
+                         const DiskLabels& labels) {
+  const ConfigurationFormatEntry& entry = configuration_formats().find(format.name);
+  check_labels(p, labels);
+  entry.write(out, p, labels);
+}
+
+void write_configuration_file(const std::string& path, const Packing& p,
+                              const ConfigurationFormatName& format, const DiskLabels& labels) {
+  configuration_formats().find(format.name);
   check_labels(p, labels);
   write_atomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -79,17 +109,9 @@ void write_configuration_file(const std::string& path, const Packing& p, Configu
   });
 }
 
-ReadConfiguration read_configuration(std::istream& in, ConfigurationFormat format,
+ReadConfiguration read_configuration(std::istream& in, const ConfigurationFormatName& format,
                                      const std::string& name) {
-  switch (format) {
-  case ConfigurationFormat::LammpsDump:
-    return read_lammps_dump(in, name);
-  case ConfigurationFormat::LammpsData:
-    return read_lammps_data(in, name);
-  case ConfigurationFormat::ExtendedXyz:
-    break;
-  }
-  return read_extended_xyz(in, name);
+  return configuration_formats().find(format.name).read(in, name);
 }
 
 ReadConfiguration read_configuration_file(const std::string& path) {
@@ -103,22 +125,8 @@ ReadConfiguration read_configuration_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(fmt::format("cannot read configuration '{}': {}", path, std::strerror(errno)));
-  ConfigurationFormat format{};
-  if (!configuration_format_from_extension(path, format)) {
-    std::string first;
-    while (std::getline(in, first) && blank(first)) {
-    }
-    const auto t = split(first);
-    long long n = 0;
-    if (!t.empty() && t[0].substr(0, 5) == "ITEM:")
-      format = ConfigurationFormat::LammpsDump;
-    else if (t.size() == 1 && to_integer(t[0], n))
-      format = ConfigurationFormat::ExtendedXyz;
-    else
-      format = ConfigurationFormat::LammpsData;
-    in.clear();
-    in.seekg(0);
-  }
+  const std::optional<std::string> by_extension = configuration_format_from_extension(path);
+  const std::string format = by_extension ? *by_extension : format_from_content(in, path);
   return read_configuration(in, format, path);
 }
 

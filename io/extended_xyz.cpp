@@ -1,4 +1,4 @@
-#include "io/configuration_formats.hpp"
+#include "io/builtin_configuration_formats.hpp"
 
 #include "io/configuration_text.hpp"
 
@@ -87,8 +87,6 @@ std::vector<XyzColumn> xyz_columns(const Lines& in, const std::string& propertie
   }
   return cols;
 }
-
-} // namespace
 
 ReadConfiguration read_extended_xyz(std::istream& is, const std::string& name) {
   Lines in(is, name);
@@ -207,15 +205,12 @@ ReadConfiguration read_extended_xyz(std::istream& is, const std::string& name) {
 // atomic numbers, so neither is used), radius, masses (bijam's disk mass (d/d_L)^2,
 // as the LAMMPS data file's; ASE's name for the column), and phi, delta and the
 // state as key=value pairs beside Lattice, Properties and pbc on the comment line.
-namespace {
 
 // (d / d_L)^2: relative to the large disk, so that no length scale can overflow it.
 double relative_mass(double r, double r_large) {
   const double ratio = r_large > 0.0 ? r / r_large : 1.0;
   return ratio * ratio;
 }
-
-} // namespace
 
 void write_extended_xyz(std::ostream& out, const Packing& p, const DiskLabels& labels) {
   const std::string l = exact(p.box);
@@ -237,5 +232,34 @@ void write_extended_xyz(std::ostream& out, const Packing& p, const DiskLabels& l
         << coordinate(p, i, 1) << " 0 " << exact(p.radius[i]) << " "
         << exact(relative_mass(p.radius[i], r_large)) << label_columns(labels, i) << "\n";
 }
+
+} // namespace
+
+namespace detail {
+
+NamedConfigurationFormat extended_xyz_format() {
+  ConfigurationFormatEntry e;
+  e.extensions = {".xyz", ".extxyz"};
+  // An atom count alone on the first line.
+  e.recognises = [](std::string_view first_line) {
+    const auto t = split(first_line);
+    long long n = 0;
+    return t.size() == 1 && to_integer(t[0], n);
+  };
+  e.read = read_extended_xyz;
+  e.write = write_extended_xyz;
+  e.is_bijam_export = [](const std::string& head) {
+    const auto eol = head.find('\n');
+    if (eol == std::string::npos)
+      return false;
+    const std::string comment = head.substr(eol + 1, head.find('\n', eol + 1) - eol - 1);
+    // Exports before program=bijam was written began with this column list.
+    return comment.find(" program=bijam") != std::string::npos ||
+           comment.find("Properties=species:S:1:pos:R:3:radius:R:1") != std::string::npos;
+  };
+  return {configuration_format_name(ConfigurationFormat::ExtendedXyz), std::move(e)};
+}
+
+} // namespace detail
 
 } // namespace bijam

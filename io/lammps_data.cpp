@@ -1,4 +1,4 @@
-#include "io/configuration_formats.hpp"
+#include "io/builtin_configuration_formats.hpp"
 
 #include "io/configuration_text.hpp"
 
@@ -20,8 +20,6 @@ bool is_section_keyword(std::string_view content) {
   const std::string_view t = trim(content);
   return !t.empty() && std::isalpha(static_cast<unsigned char>(t.front()));
 }
-
-} // namespace
 
 ReadConfiguration read_lammps_data(std::istream& is, const std::string& name) {
   Lines in(is, name);
@@ -180,5 +178,27 @@ void write_lammps_data(std::ostream& out, const Packing& p) {
         << coordinate(p, i, 1) << " 0\n";
   }
 }
+
+} // namespace
+
+namespace detail {
+
+NamedConfigurationFormat lammps_data_format() {
+  ConfigurationFormatEntry e;
+  e.extensions = {".data", ".lmp"};
+  // A data file opens with a free title line, so it is what a file no other format claims is.
+  e.assumed_otherwise = true;
+  e.read = read_lammps_data;
+  // The data file has no per-disk label columns.
+  e.write = [](std::ostream& out, const Packing& p, const DiskLabels&) {
+    write_lammps_data(out, p);
+  };
+  e.is_bijam_export = [](const std::string& head) {
+    return head.rfind("LAMMPS data file from bijam", 0) == 0;
+  };
+  return {configuration_format_name(ConfigurationFormat::LammpsData), std::move(e)};
+}
+
+} // namespace detail
 
 } // namespace bijam

@@ -1,4 +1,4 @@
-#include "io/configuration_formats.hpp"
+#include "io/builtin_configuration_formats.hpp"
 
 #include "io/configuration_text.hpp"
 
@@ -13,6 +13,8 @@
 namespace bijam {
 
 using namespace configuration_text;
+
+namespace {
 
 ReadConfiguration read_lammps_dump(std::istream& is, const std::string& name) {
   Lines in(is, name);
@@ -141,5 +143,27 @@ void write_lammps_dump(std::ostream& out, const Packing& p, const DiskLabels& la
     out << i + 1 << " " << lammps_type(p.species[i]) << " " << coordinate(p, i, 0) << " "
         << coordinate(p, i, 1) << " 0 " << exact(p.radius[i]) << label_columns(labels, i) << "\n";
 }
+
+} // namespace
+
+namespace detail {
+
+NamedConfigurationFormat lammps_dump_format() {
+  ConfigurationFormatEntry e;
+  e.extensions = {".dump", ".lammpstrj"};
+  e.recognises = [](std::string_view first_line) {
+    const auto t = split(first_line);
+    return !t.empty() && t[0].substr(0, 5) == "ITEM:";
+  };
+  e.read = read_lammps_dump;
+  e.write = write_lammps_dump;
+  e.is_bijam_export = [](const std::string& head) {
+    return head.rfind("ITEM: TIMESTEP\n", 0) == 0 &&
+           head.find("ITEM: ATOMS id type x y z radius") != std::string::npos;
+  };
+  return {configuration_format_name(ConfigurationFormat::LammpsDump), std::move(e)};
+}
+
+} // namespace detail
 
 } // namespace bijam
