@@ -7,6 +7,7 @@
 #include "figures/render.hpp"
 #include "figures/report_folder.hpp"
 #include "fire/fire_backend.hpp"
+#include "fire/fire_protocols.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_record.hpp"
@@ -58,10 +59,11 @@ std::vector<std::size_t> parse_sizes(const std::string& text) {
 std::vector<std::string> parse_protocols(const std::string& text) {
   std::vector<std::string> out;
   for (const std::string& item : split_list(text, ',')) {
-    if (!fire_protocol_names.contains(item))
-      bad(fmt::format("--protocols '{}': unknown protocol '{}'; allowed are {}, or both, "
+    if (!fire_protocols().contains(item))
+      bad(fmt::format("--protocols '{}': unknown protocol '{}'; allowed are {}, or {}, "
                       "comma-separated",
-                      text, item, fire_protocol_names.names_text()));
+                      text, item, fire_protocols().names_text(),
+                      fire_protocols().names().size() == 2 ? "both" : "several"));
     if (std::find(out.begin(), out.end(), item) != out.end())
       bad(fmt::format("--protocols '{}' names {} twice", text, item));
     out.push_back(item);

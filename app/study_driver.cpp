@@ -1,5 +1,6 @@
 #include "app/study_driver.hpp"
 
+#include "app/interrupt_handler.hpp"
 #include "app/progress_printer.hpp"
 #include "app/study_arguments.hpp"
 #include "io/atomic_file.hpp"
@@ -29,6 +30,10 @@ BatchOutcome StudyDriver::run(const std::vector<BatchTask>& tasks, std::size_t j
   batch.label = label;
   if (!quiet)
     batch.progress = progress_printer();
+  // A study interrupted mid-batch says how far it got, as a sweep does: its finished runs are
+  // kept in the parts folder for --resume.
+  batch.on_count = count_for_interrupt;
+  report_counts_on_interrupt("runs");
   return run_batch(tasks, batch);
 }
 

@@ -14,9 +14,7 @@
 #include "sweeps/sweep_runner.hpp"
 #include "sweeps/table_average.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <fmt/format.h>
 #include <functional>
@@ -24,7 +22,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
-#include <unistd.h>
 
 namespace bijam::app {
 
@@ -80,42 +77,6 @@ void print_csv(const std::vector<std::string>& header,
     line(r);
 }
 
-// ---- interruption -------------------------------------------------------------
-
-// Counts an interrupted sweep reports; plain atomics because a signal handler may
-// touch nothing else.
-std::atomic<std::size_t> tasks_done{0}, tasks_total{0};
-
-// Decimal digits of n into buf (no allocation, async-signal-safe); returns the length.
-std::size_t digits(std::size_t n, char* buf) {
-  char tmp[24];
-  std::size_t k = 0;
-  do {
-    tmp[k++] = static_cast<char>('0' + n % 10);
-    n /= 10;
-  } while (n > 0);
-  for (std::size_t i = 0; i < k; ++i)
-    buf[i] = tmp[k - 1 - i];
-  return k;
-}
-
-extern "C" void on_sweep_signal(int sig) {
-  char msg[200];
-  std::size_t len = 0;
-  auto put = [&](const char* s) {
-    while (*s && len < sizeof msg - 1)
-      msg[len++] = *s++;
-  };
-  put(sig == SIGINT ? "bijam: interrupted (SIGINT): " : "bijam: terminated (SIGTERM): ");
-  len += digits(tasks_done.load(), msg + len);
-  put(" of ");
-  len += digits(tasks_total.load(), msg + len);
-  put(" packings done; rerun with --resume to run the rest\n");
-  const ssize_t ignored = ::write(STDERR_FILENO, msg, len);
-  (void)ignored;
-  ::_exit(128 + sig);
-}
-
 } // namespace
 
 SweepCommand::SweepCommand(CLI::App& parent) {
@@ -160,11 +121,8 @@ int SweepCommand::execute() const {
   check_output(output_, OutputKind::Sweep, {grid_}, force_);
   if (!quiet_)
     opt.progress = progress_printer();
-  opt.on_count = [](std::size_t done, std::size_t total) {
-    tasks_done = done;
-    tasks_total = total;
-  };
-  on_interrupt(on_sweep_signal);
+  opt.on_count = count_for_interrupt;
+  report_counts_on_interrupt("packings");
   const SweepReport r = run_sweep(grid, opt, run_spec_from_arguments);
   OutputFlags flags;
   flags.json = json_;
