@@ -51,7 +51,9 @@ std::string real_check(const std::string& s) {
 
 void require_plain_numbers(CLI::App& command) {
   for (CLI::Option* o : command.get_options()) {
-    const std::string type = o->get_type_name();
+    // A checked option's type name carries its checks after a ':' ("UINT:UINT in [1 - 1024]").
+    const std::string full = o->get_type_name();
+    const std::string type = full.substr(0, full.find(':'));
     if (type == "INT")
       o->check(CLI::Validator(integer_check, "", "plain integer"));
     else if (type == "UINT")

@@ -80,10 +80,20 @@ TEST_CASE("numbers are decimal, finite and in range, never clamped or read as 0"
   refused("run " + quick + " --seed 1.5", dir, "--seed");
   refused("run " + quick + " --seed 18446744073709551616", dir, "--seed");
   refused("run " + quick + " --phi-max nan", dir, "--phi-max");
-  // The commands registered last follow the same rule.
+  // The commands registered last follow the same rule, each numeric option of theirs.
   refused("reanalyse in.h5 -o out.h5 --min-gap 0x1", dir, "0x1");
+  refused("reanalyse in.h5 -o out.h5 --ns-threshold nan", dir, "--ns-threshold");
+  refused("reanalyse in.h5 -o out.h5 --min-rise inf", dir, "--min-rise");
+  refused("reanalyse in.h5 -o out.h5 --min-nl 0x1", dir, "0x1");
+  refused("reanalyse in.h5 -o out.h5 --ns1-window ''", dir, "--ns1-window");
   refused("equivalence a.h5 b.h5 -o eq --tolerance inf", dir, "--tolerance");
+  refused("equivalence a.h5 b.h5 -o eq --sigmas 0x2", dir, "0x2");
   refused("analyse in.xyz --energy-threshold 0x10", dir, "0x10");
+  // An option with a range check of its own is held to the rule too.
+  refused("sweep grid.toml -o o.h5 --jobs 0x2", dir, "0x2");
+  refused("converge --delta 0.5 --xs 0.3 -o c.h5 --jobs 0x2", dir, "0x2");
+  refused("scaling --delta 0.5 --xs 0.3 -o s.h5 --jobs 0x2", dir, "0x2");
+  refused("diagram sweep.h5 -o rep --resolution 0x40", dir, "0x40");
 }
 
 TEST_CASE("an unknown option is named as typed, with the closest one", "[cli]") {
