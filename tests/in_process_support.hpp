@@ -23,6 +23,15 @@ struct InProcess {
   std::string out, err;
 };
 
+// "a b c" as {"a", "b", "c"}: a command line of words without quoting.
+inline std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string w; in >> w;)
+    out.push_back(w);
+  return out;
+}
+
 // Runs `bijam <args>` with `commands` (the built-in ones unless given): std::cout is captured
 // through its buffer, stderr (where failures go, by fprintf) through its descriptor.
 inline InProcess

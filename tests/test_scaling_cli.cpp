@@ -1,10 +1,13 @@
 // `bijam scaling`: the study end to end at small N, resuming, and refusing bad input.
 #include "cli_support.hpp"
+#include "fire/fire_protocols.hpp"
+#include "in_process_support.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 using namespace bijam::test;
+using bijam::test::InProcess;
 
 namespace {
 
@@ -100,4 +103,30 @@ TEST_CASE("scaling: bad input is refused before anything runs", "[cli][scaling]"
     CHECK(!fs::exists(dir.file("x.h5")));
     CHECK(!fs::exists(dir.file("x.h5.parts")));
   }
+}
+
+TEST_CASE("scaling: a FIRE protocol registered in the table is accepted by --protocols",
+          "[cli][scaling]") {
+  // The decompression protocol's row again, under a name of this test's (a word: the report
+  // names gnuplot functions after the protocols).
+  const bijam::FireProtocolEntry* decompress =
+      bijam::fire_protocols().find_if_present("decompress");
+  REQUIRE(decompress);
+  bijam::fire_protocols().add("again", *decompress);
+  TempDir dir("scaling_registered");
+  const InProcess o = run_in_process(
+      words("scaling --delta 0.714285714 --fn 0.5 --contact harmonic --sizes 32,48 --seeds 1 "
+            "--protocols again --above-points 3 --jobs 1 --quiet --json -o " +
+            dir.file("s.h5")));
+  INFO(o.err);
+  REQUIRE(o.status == 0);
+  const auto j = nlohmann::json::parse(o.out);
+  CHECK(j["runs"] == 2);
+  REQUIRE(j["lines"].size() == 1);
+  CHECK(j["lines"][0]["protocol"] == "again");
+
+  const InProcess unknown = run_in_process({"scaling", "--protocols", "anneal", "-o", "x.h5"});
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("allowed are decompress, quench or again, "
+                                          "or several, comma-separated"));
 }
