@@ -210,6 +210,20 @@ std::string features_dat(const DiagramAnalysis& a) {
   return s;
 }
 
+// The dashed lines from the axes to the emerging point, as data rather than arrows: an
+// arrow in front of a colour map would also cover the measured markers on X_S* and
+// delta*, which the maps draw after these lines. Without a region the path lies outside
+// the plotted rectangle and draws nothing.
+std::string emerging_dat(const DiagramAnalysis& a, const EmergingPoint& e) {
+  const double x_edge = a.xs_lo - 0.03 * (a.xs_hi - a.xs_lo);
+  const double y_edge = a.delta_lo - 0.03 * (a.delta_hi - a.delta_lo);
+  const double x = e.found ? e.xs : a.xs_lo - 10.0, y = e.found ? e.delta : a.delta_lo - 10.0;
+  return fmt::format("# bijam diagram: the path from the delta axis to the emerging point and "
+                     "down to the X_S axis\n# columns: 1 X_S  2 delta\n{} {}\n{} {}\n{} {}\n",
+                     dat(e.found ? x_edge : x), dat(y), dat(x), dat(y), dat(x),
+                     dat(e.found ? y_edge : y));
+}
+
 std::string delta_words(const std::vector<double>& deltas) {
   std::string s;
   for (double d : deltas)
@@ -306,19 +320,22 @@ set yrange [delta_lo - delta_pad:delta_hi + delta_pad]
 unset grid
 )";
 
-// The emerging point on a colour map: dashed lines from the axes to it, black over
-// white so that they show on every colour of the scale, and a marker where they meet
-// (at a grid corner the lines have no length, the marker still shows), at height
-// mark_z, which the script sets inside its z range.
+// The emerging point on a colour map: a ring where the dashed lines from the axes meet
+// (at a grid corner the lines have no length, the ring still shows), open so that the
+// marker of the grid point under it shows through, at height mark_z, which the script
+// sets inside its z range. The lines themselves are `emerging_path`, drawn before the
+// measured markers.
 const char* emerging_lines = R"(if (found) {
-  set arrow 1 from graph 0, first delta_star to first xs_star, first delta_star nohead lw 4.5 lc 'white' front
-  set arrow 2 from first xs_star, graph 0 to first xs_star, first delta_star nohead lw 4.5 lc 'white' front
-  set arrow 3 from graph 0, first delta_star to first xs_star, first delta_star nohead dt 2 lw 2.5 lc 'black' front
-  set arrow 4 from first xs_star, graph 0 to first xs_star, first delta_star nohead dt 2 lw 2.5 lc 'black' front
-  set label 9 '' at xs_star, delta_star, mark_z point pt 7 ps 2.2 lc 'white' front
-  set label 10 '' at xs_star, delta_star, mark_z point pt 6 ps 2.2 lw 2 lc 'black' front
+  set label 9 '' at xs_star, delta_star, mark_z point pt 6 ps 2.6 lw 5 lc 'white' front
+  set label 10 '' at xs_star, delta_star, mark_z point pt 6 ps 2.6 lw 2 lc 'black' front
 }
 emerging_title = found ? sprintf('emerging point (X_S^*, δ^*) = (%.3f, %.3f)', xs_star, delta_star) : ''
+)";
+
+// Black over white, so that they show on every colour of the scale.
+const char* emerging_path =
+    R"(      'emerging.dat' using 1:2:(mark_z) with lines lw 4.5 lc 'white' notitle, \
+      'emerging.dat' using 1:2:(mark_z) with lines dt 2 lw 2.5 lc 'black' notitle, \
 )";
 
 std::string fig1c_gp() {
@@ -362,7 +379,8 @@ splot 'surface.dat' using 2:1:4 with pm3d notitle, \
       $contours using (keep_label($1, $2, $3) ? $1 : NaN):2:(surf_lo):(sprintf('%.3f', $3)) every 5 with labels boxed font ',8' notitle, \
       'iso.dat' using ($3 >= xs_lo && $3 <= xs_hi ? $3 : NaN):2:(surf_lo) with lines dt 4 lw 1.8 lc 'red' title 'N_S/N_L = const', \
       'iso_labels.dat' using 1:2:(surf_lo):3 with labels boxed tc 'red' font ',9' notitle, \
-      'points.dat' using 2:1:(surf_lo) with points pt 7 ps 1.2 lc 'white' notitle, \
+)" + std::string(emerging_path) +
+         R"(      'points.dat' using 2:1:(surf_lo) with points pt 7 ps 1.2 lc 'white' notitle, \
       'points.dat' using 2:1:(surf_lo) with points pt 6 ps 1.2 lw 1.5 lc 'black' title 'first transition', \
       'points.dat' using 2:1:($10 > 0 ? surf_lo : NaN) with points pt 9 ps 1.6 lc 'red' title 'second (most runs)', \
       'points.dat' using 2:1:($10 > 0 ? surf_lo : NaN) with points pt 8 ps 1.6 lw 1 lc 'black' notitle, \
@@ -440,18 +458,21 @@ set cbrange [0:1]
 # The measured points white under a black outline, seen on every colour of the scale.
 set title '(a) n_{L1}: large disks in the backbone at the first transition'
 splot 'surface.dat' using 2:1:5 with pm3d notitle, \
-      'points.dat' using 2:1:(0) with points pt 7 ps 0.8 lc 'white' notitle, \
+)" + std::string(emerging_path) +
+         R"(      'points.dat' using 2:1:(0) with points pt 7 ps 0.8 lc 'white' notitle, \
       'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
 set title '(b) n_{S1}: small disks in the backbone at the first transition'
 splot 'surface.dat' using 2:1:6 with pm3d notitle, \
-      'points.dat' using 2:1:(0) with points pt 7 ps 0.8 lc 'white' notitle, \
+)" + std::string(emerging_path) +
+         R"(      'points.dat' using 2:1:(0) with points pt 7 ps 0.8 lc 'white' notitle, \
       'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle
 set title '(c) n_{S2} - n_{S1} per grid point (0 where one transition)'
 set cbrange [0:*]
 # Flat cells, not an interpolant: between a point with a second transition and one
 # without, a smooth surface would invent residuals nobody measured.
 splot 'cells.dat' using 2:1:4 with pm3d notitle, \
-      'points.dat' using 2:1:(0) with points pt 7 ps 0.8 lc 'white' notitle, \
+)" + std::string(emerging_path) +
+         R"(      'points.dat' using 2:1:(0) with points pt 7 ps 0.8 lc 'white' notitle, \
       'points.dat' using 2:1:(0) with points pt 6 ps 0.8 lc 'black' notitle, \
       'points.dat' using 2:1:($10 > 0 ? 0 : NaN) with points pt 9 ps 1.2 lc 'red' notitle, \
       'points.dat' using 2:1:($10 > 0 ? 0 : NaN) with points pt 8 ps 1.2 lc 'black' notitle
@@ -566,6 +587,7 @@ std::map<std::string, std::string> figure_files(const DiagramInput& input, const
       {"iso.dat", iso},
       {"furnas.dat", furnas_dat(a)},
       {"features.dat", features_dat(a)},
+      {"emerging.dat", emerging_dat(a, a.emerging)},
       {"values.gp", values_gp(a, iso_label_at)},
       {"common.gp", common_gp(format)},
       {"fig1a_surface.gp", fig1a_gp()},

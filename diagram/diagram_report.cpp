@@ -278,7 +278,8 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
        "- `points.dat`: grid averages, one block per size ratio; `surface.dat`: the "
        "interpolated surfaces on the lattice; `slices.dat`: phi_J1 along X_S per size ratio; "
        "`iso.dat`, `iso_labels.dat`: N_S/N_L lines; `furnas.dat`: the Furnas limits; "
-       "`features.dat`: minima and maximum; `values.gp`: the numbers the scripts use.\n"
+       "`features.dat`: minima and maximum; `emerging.dat`: the dashed path to the emerging "
+       "point; `values.gp`: the numbers the scripts use.\n"
        "- Each `*.gp` renders the picture of the same name: `cd` here and run `gnuplot "
        "fig1c_map.gp` after editing it (`common.gp` holds the terminal, the format and the "
        "palette).\n";

@@ -27,11 +27,17 @@ inline std::string names_text(const std::vector<std::string>& names) {
   return out;
 }
 
-// The one line a name that is not allowed gets: "unknown <what> '<name>': allowed are <allowed>".
+// The one line a name that is not allowed gets: "unknown <what> '<name>': allowed are <allowed>"
+// (a caller may put its context before it, as the grid reader does).
+inline std::string unknown_name_message(std::string_view what, std::string_view name,
+                                        std::string_view allowed) {
+  return "unknown " + std::string(what) + " '" + std::string(name) + "': allowed are " +
+         std::string(allowed);
+}
+
 [[noreturn]] inline void throw_unknown_name(std::string_view what, std::string_view name,
                                             std::string_view allowed) {
-  throw InputError("unknown " + std::string(what) + " '" + std::string(name) + "': allowed are " +
-                   std::string(allowed));
+  throw InputError(unknown_name_message(what, name, allowed));
 }
 
 template <class Entry> class NamedRegistry {

@@ -4,6 +4,7 @@
 #include "io/input_file.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
+#include "packing/named_registry.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -25,6 +26,14 @@ std::string fnv1a_hex(const std::string& text) {
 }
 
 namespace {
+
+// A range is a table of from, to and step; anything else in it is a typing mistake.
+void check_range_keys(const toml::table& range, const std::string& key) {
+  for (const auto& [k, _] : range)
+    if (k.str() != "from" && k.str() != "to" && k.str() != "step")
+      throw InputError("grid: " +
+                       unknown_name_message("key in range " + key, k.str(), "from, to or step"));
+}
 
 // Range values are rounded to 12 significant digits so that 0.1 + 2 * 0.05
 // comes out as 0.2, the number the user meant.
@@ -52,10 +61,7 @@ std::vector<double> number_list(const toml::node& n, const std::string& key) {
     for (const auto& e : *arr)
       out.push_back(as_number(e, key + " entries"));
   } else if (const auto* tab = n.as_table()) {
-    for (const auto& [k, _] : *tab)
-      if (k.str() != "from" && k.str() != "to" && k.str() != "step")
-        throw InputError(fmt::format(
-            "grid: unknown key '{}' in range {}: allowed are from, to, step", k.str(), key));
+    check_range_keys(*tab, key);
     const auto* from = tab->get("from");
     const auto* to = tab->get("to");
     const auto* step = tab->get("step");
@@ -108,10 +114,7 @@ std::vector<std::uint64_t> seed_list(const toml::node& n) {
     for (const auto& e : *arr)
       out.push_back(seed_value(e));
   } else if (const auto* tab = n.as_table()) {
-    for (const auto& [k, _] : *tab)
-      if (k.str() != "from" && k.str() != "to" && k.str() != "step")
-        throw InputError(fmt::format(
-            "grid: unknown key '{}' in range seeds: allowed are from, to, step", k.str()));
+    check_range_keys(*tab, "seeds");
     const auto *from = tab->get("from"), *to = tab->get("to"), *step = tab->get("step");
     if (!from || !to)
       throw InputError("grid: range seeds needs from and to (and optionally step)");
@@ -248,10 +251,9 @@ Grid parse_grid(const std::string& text, const std::string& path) {
       if (!node.is_string())
         throw InputError(fmt::format("grid: {} must be a string (in quotes)", k));
     } else {
-      throw InputError(
-          fmt::format("grid: unknown key '{}': allowed are backend, N, delta, xs or fn, "
-                      "realisations or seeds, options, name, description",
-                      k));
+      throw InputError("grid: " + unknown_name_message("key", k,
+                                                       "backend, N, delta, xs or fn, realisations "
+                                                       "or seeds, options, name or description"));
     }
   }
   if (!have_delta)

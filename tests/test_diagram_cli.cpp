@@ -84,8 +84,8 @@ std::vector<std::string> entries(const fs::path& dir) {
 
 const char* figures[] = {"fig1a_surface",  "fig1c_map",     "fig1b_phi_vs_xs",
                          "fig2_fractions", "figS3_overlap", "figS4_furnas"};
-const char* data_files[] = {"points.dat", "surface.dat",  "slices.dat", "iso.dat",
-                            "furnas.dat", "features.dat", "values.gp",  "common.gp"};
+const char* data_files[] = {"points.dat",   "surface.dat",  "slices.dat", "iso.dat",  "furnas.dat",
+                            "features.dat", "emerging.dat", "values.gp",  "common.gp"};
 
 const char* tiny_grid = R"(backend = "fire"
 N = 48

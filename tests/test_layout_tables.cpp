@@ -1,24 +1,18 @@
 // README's layout table and docs/architecture.md's both name every source folder of the tree,
 // and name no folder that is not there: the layout a newcomer reads is the layout that builds.
+#include "cli_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <string>
 
+using bijam::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The top-level folders holding C++ sources.
 std::set<std::string> source_folders(const fs::path& root) {

@@ -80,6 +80,14 @@ TEST_CASE("bad grid files are refused with a line naming the problem", "[sweeps]
   CHECK_THAT(message("delta = [0.5]\nxs = [0.1]\nrealisations = 0\n"),
              Catch::Contains("realisations"));
   CHECK_THAT(message("delta = [0.5]\nxs = [\"a\"]\n"), Catch::Contains("number"));
+  // A mistyped key, in the grid or in a range, gets the one unknown-name line.
+  CHECK(message("delta = [0.5]\nxs = [0.1]\ncolour = 3\n") ==
+        "grid: unknown key 'colour': allowed are backend, N, delta, xs or fn, realisations or "
+        "seeds, options, name or description");
+  CHECK(message("delta = {from = 0.1, to = 0.5, stpe = 0.1}\nxs = [0.1]\n") ==
+        "grid: unknown key in range delta 'stpe': allowed are from, to or step");
+  CHECK(message("delta = [0.5]\nxs = [0.1]\nseeds = {from = 1, upto = 3}\n") ==
+        "grid: unknown key in range seeds 'upto': allowed are from, to or step");
 }
 
 TEST_CASE("shards cover every task exactly once", "[sweeps]") {
