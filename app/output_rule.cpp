@@ -4,6 +4,7 @@
 #include "io/analysis_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/configuration_io.hpp"
+#include "io/file_ends.hpp"
 #include "io/run_record.hpp"
 #include "packing/error.hpp"
 #include "scaling/scaling_file.hpp"
@@ -12,21 +13,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 
 namespace bijam::app {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string head_of(const std::string& path, std::size_t bytes) {
-  std::ifstream in(path, std::ios::binary);
-  std::string s(bytes, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(bytes));
-  s.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-  return s;
-}
 
 bool is_run_file(const std::string& path) {
   try {
