@@ -183,6 +183,160 @@ nlohmann::json line_json(const ConvergenceLine& l) {
           {"verdict", l.verdict}};
 }
 
+// The study's runs in the order they are started, with what each is (seed, backend, regime,
+// rate) in `info`, index for index.
+struct ConvergeTasks {
+  std::vector<BatchTask> tasks;
+  std::vector<TaskInfo> info;
+};
+
+// One run: the common options, its backend's own, then what converge sets for it.
+BatchTask converge_task(const PassThrough& pass, const TaskInfo& t, const std::string& rate_text) {
+  BatchTask b;
+  b.arguments = pass.common;
+  const bool fire = t.backend == "fire";
+  const auto& own = fire ? pass.fire : pass.dem;
+  b.arguments.insert(b.arguments.end(), own.begin(), own.end());
+  b.arguments.insert(b.arguments.end(), {"--backend", t.backend, "--seed", std::to_string(t.seed)});
+  if (!fire)
+    b.arguments.insert(b.arguments.end(), {"--rate", rate_text, "--damping", t.damping});
+  b.name = fire ? fmt::format("fire-seed{}", t.seed)
+                : fmt::format("dem-{}-rate{:g}-seed{}", t.damping, t.rate, t.seed);
+  try {
+    b.spec = run_spec_from_arguments(b.arguments);
+  } catch (const InputError& e) {
+    bad(fmt::format("{}: {}", fire ? "the FIRE runs" : fmt::format("DEM at rate {}", rate_text),
+                    e.what()));
+  }
+  b.cost_class = t.backend;
+  b.cost = fire ? 1.0 : 1.0 / t.rate;
+  return b;
+}
+
+ConvergeTasks converge_tasks(const PassThrough& pass, const std::vector<std::uint64_t>& seeds,
+                             const std::vector<Rate>& rates,
+                             const std::vector<std::string>& dampings) {
+  ConvergeTasks out;
+  auto add = [&](const TaskInfo& t, const std::string& rate_text) {
+    out.tasks.push_back(converge_task(pass, t, rate_text));
+    out.info.push_back(t);
+  };
+  // FIRE first, the quasi-static reference; then DEM slowest first, so that parallel
+  // jobs do not end waiting for one long run.
+  for (std::uint64_t s : seeds)
+    add({s, "fire", "", std::nan("")}, "");
+  std::vector<Rate> slowest_first = rates;
+  std::sort(slowest_first.begin(), slowest_first.end(),
+            [](const Rate& a, const Rate& b) { return a.value < b.value; });
+  for (const Rate& r : slowest_first)
+    for (const std::string& d : dampings)
+      for (std::uint64_t s : seeds)
+        add({s, "dem", d, r.value}, r.text);
+  return out;
+}
+
+// Every run option given: the common ones, then FIRE's, then DEM's.
+std::vector<std::string> run_arguments(const PassThrough& pass) {
+  std::vector<std::string> args = pass.common;
+  args.insert(args.end(), pass.fire.begin(), pass.fire.end());
+  args.insert(args.end(), pass.dem.begin(), pass.dem.end());
+  return args;
+}
+
+std::vector<double> rate_values(const std::vector<Rate>& rates) {
+  std::vector<double> out;
+  for (const Rate& r : rates)
+    out.push_back(r.value);
+  return out;
+}
+
+StudyIdentity convergence_identity(const Composition& c, const std::string& contact,
+                                   const std::vector<std::string>& args,
+                                   const std::vector<std::uint64_t>& seed_list,
+                                   const std::vector<double>& rate_list,
+                                   const std::vector<std::string>& damping_list) {
+  StudyIdentity id;
+  id.fixed = {{"the composition",
+               fmt::format("delta {} with N_L = {}, N_S = {}", c.delta, c.n_large, c.n_small)},
+              {"contact", contact},
+              {"run options", fmt::format("'{}'", joined(args))}};
+  std::vector<std::string> s, r;
+  for (std::uint64_t x : seed_list)
+    s.push_back(std::to_string(x));
+  for (double x : rate_list)
+    r.push_back(fmt::format("{:g}", x));
+  id.growing = {{"seed", s}, {"rate", r}, {"damping regime", damping_list}};
+  return id;
+}
+
+// --resume of an existing convergence file continues that study, never another.
+void check_convergence_resume(const std::string& output, const PassThrough& pass,
+                              const RunRequest& rq, const std::vector<std::uint64_t>& seeds,
+                              const std::vector<Rate>& rates,
+                              const std::vector<std::string>& dampings) {
+  const ConvergenceContents old = read_convergence_file(output);
+  check_resume_matches(
+      output,
+      convergence_identity(old.study.composition, old.study.contact, old.study.run_arguments,
+                           old.study.seeds, old.study.rates, old.study.dampings),
+      convergence_identity(rq.composition, contact_law_name(rq.contact), run_arguments(pass), seeds,
+                           rate_values(rates), dampings));
+}
+
+std::vector<ConvergenceRun> convergence_runs(const ConvergeTasks& batch,
+                                             const BatchOutcome& outcome) {
+  std::vector<ConvergenceRun> runs;
+  for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
+    const TaskInfo& t = batch.info[k];
+    if (!outcome.parts[k].empty())
+      runs.push_back(
+          finished_run(read_run_file(outcome.parts[k]), t.damping, t.rate, outcome.parts[k]));
+    else
+      runs.push_back(failed_run(t.seed, t.backend, t.damping, t.rate, outcome.errors[k]));
+  }
+  return runs;
+}
+
+// `command` is the command line up to the run options, which this appends.
+ConvergenceStudy convergence_study(const ConvergeTasks& batch, const PassThrough& pass,
+                                   const std::vector<std::uint64_t>& seeds,
+                                   const std::vector<Rate>& rates,
+                                   const std::vector<std::string>& dampings,
+                                   const std::string& command) {
+  ConvergenceStudy study;
+  const RunSpec& first = batch.tasks.front().spec;
+  study.composition = first.request.composition;
+  study.contact = contact_law_name(first.request.contact);
+  study.seeds = seeds;
+  study.rates = rate_values(rates);
+  study.dampings = dampings;
+  study.run_arguments = run_arguments(pass);
+  study.command = fmt::format("{}{}{}", command, study.run_arguments.empty() ? "" : " ",
+                              joined(study.run_arguments));
+  study.fire_resolution = first.settings_of<FireSettings>().j1_resolution;
+  study.dem_resolution = batch.tasks.back().spec.settings_of<DemSettings>().sample_dphi;
+  return study;
+}
+
+void print_convergence(bool json, const std::string& output, const fs::path& folder,
+                       const ConvergenceAnalysis& analysis, const BatchOutcome& outcome) {
+  nlohmann::json lines = nlohmann::json::array();
+  std::vector<std::string> table;
+  if (json) {
+    for (const ConvergenceLine& l : analysis.lines)
+      lines.push_back(line_json(l));
+  } else {
+    table = convergence_table(analysis);
+    for (const std::string& line : count_trend_lines(analysis.counts))
+      table.push_back(line);
+    for (const std::string& n : analysis.notes)
+      table.push_back("note: " + n);
+  }
+  print_study_result(json, output, folder,
+                     {analysis.runs, analysis.failed, analysis.unconverged, analysis.notes},
+                     outcome, lines, table, {{"counts", count_trends_json(analysis.counts)}});
+}
+
 } // namespace
 
 ConvergeCommand::ConvergeCommand(CLI::App& parent) {
@@ -239,135 +393,32 @@ int ConvergeCommand::execute() const {
   if (!(tolerance_ > 0.0) || !std::isfinite(tolerance_))
     bad(fmt::format("--tolerance = {} must be a positive number", tolerance_));
   const PassThrough pass = split_run_options(command_->remaining());
-
-  std::vector<BatchTask> tasks;
-  std::vector<TaskInfo> info;
-  auto add = [&](const TaskInfo& t, const std::string& rate_text) {
-    BatchTask b;
-    b.arguments = pass.common;
-    const bool fire = t.backend == "fire";
-    const auto& own = fire ? pass.fire : pass.dem;
-    b.arguments.insert(b.arguments.end(), own.begin(), own.end());
-    b.arguments.insert(b.arguments.end(),
-                       {"--backend", t.backend, "--seed", std::to_string(t.seed)});
-    if (!fire)
-      b.arguments.insert(b.arguments.end(), {"--rate", rate_text, "--damping", t.damping});
-    b.name = fire ? fmt::format("fire-seed{}", t.seed)
-                  : fmt::format("dem-{}-rate{:g}-seed{}", t.damping, t.rate, t.seed);
-    try {
-      b.spec = run_spec_from_arguments(b.arguments);
-    } catch (const InputError& e) {
-      bad(fmt::format("{}: {}", fire ? "the FIRE runs" : fmt::format("DEM at rate {}", rate_text),
-                      e.what()));
-    }
-    b.cost_class = t.backend;
-    b.cost = fire ? 1.0 : 1.0 / t.rate;
-    tasks.push_back(std::move(b));
-    info.push_back(t);
-  };
-  // FIRE first, the quasi-static reference; then DEM slowest first, so that parallel
-  // jobs do not end waiting for one long run.
-  for (std::uint64_t s : seeds)
-    add({s, "fire", "", std::nan("")}, "");
-  std::vector<Rate> slowest_first = rates;
-  std::sort(slowest_first.begin(), slowest_first.end(),
-            [](const Rate& a, const Rate& b) { return a.value < b.value; });
-  for (const Rate& r : slowest_first)
-    for (const std::string& d : dampings)
-      for (std::uint64_t s : seeds)
-        add({s, "dem", d, r.value}, r.text);
+  const ConvergeTasks batch = converge_tasks(pass, seeds, rates, dampings);
 
   std::vector<std::string> inputs;
   for (std::size_t k = 0; k + 1 < pass.common.size(); ++k)
     if (pass.common[k] == "--init")
       inputs.push_back(pass.common[k + 1]);
-  if (resume_ && is_convergence_file(output_)) {
-    const auto identity = [](const Composition& c, const std::string& contact,
-                             const std::vector<std::string>& args,
-                             const std::vector<std::uint64_t>& seed_list,
-                             const std::vector<double>& rate_list,
-                             const std::vector<std::string>& damping_list) {
-      StudyIdentity id;
-      id.fixed = {{"the composition",
-                   fmt::format("delta {} with N_L = {}, N_S = {}", c.delta, c.n_large, c.n_small)},
-                  {"contact", contact},
-                  {"run options", fmt::format("'{}'", joined(args))}};
-      std::vector<std::string> s, r;
-      for (std::uint64_t x : seed_list)
-        s.push_back(std::to_string(x));
-      for (double x : rate_list)
-        r.push_back(fmt::format("{:g}", x));
-      id.growing = {{"seed", s}, {"rate", r}, {"damping regime", damping_list}};
-      return id;
-    };
-    const ConvergenceContents old = read_convergence_file(output_);
-    std::vector<std::string> args = pass.common;
-    args.insert(args.end(), pass.fire.begin(), pass.fire.end());
-    args.insert(args.end(), pass.dem.begin(), pass.dem.end());
-    std::vector<double> rate_values;
-    for (const Rate& r : rates)
-      rate_values.push_back(r.value);
-    const RunRequest& rq = tasks.front().spec.request;
-    check_resume_matches(
-        output_,
-        identity(old.study.composition, old.study.contact, old.study.run_arguments, old.study.seeds,
-                 old.study.rates, old.study.dampings),
-        identity(rq.composition, contact_law_name(rq.contact), args, seeds, rate_values, dampings));
-  }
+  if (resume_ && is_convergence_file(output_))
+    check_convergence_resume(output_, pass, batch.tasks.front().spec.request, seeds, rates,
+                             dampings);
   // Held to the end: a second converge (or --resume) of this output is refused.
   const StudyDriver driver({output_, OutputKind::Convergence, inputs, force_, resume_, report_,
                             convergence_report_marker});
   const fs::path& folder = driver.report_folder();
-  const BatchOutcome outcome = driver.run(tasks, jobs_, "converge", quiet_);
+  const BatchOutcome outcome = driver.run(batch.tasks, jobs_, "converge", quiet_);
 
-  std::vector<ConvergenceRun> runs;
-  for (std::size_t k = 0; k < tasks.size(); ++k) {
-    const TaskInfo& t = info[k];
-    if (!outcome.parts[k].empty())
-      runs.push_back(
-          finished_run(read_run_file(outcome.parts[k]), t.damping, t.rate, outcome.parts[k]));
-    else
-      runs.push_back(failed_run(t.seed, t.backend, t.damping, t.rate, outcome.errors[k]));
-  }
-
-  ConvergenceStudy study;
-  const RunSpec& first = tasks.front().spec;
-  study.composition = first.request.composition;
-  study.contact = contact_law_name(first.request.contact);
-  study.seeds = seeds;
-  for (const Rate& r : rates)
-    study.rates.push_back(r.value);
-  study.dampings = dampings;
-  study.run_arguments = pass.common;
-  study.run_arguments.insert(study.run_arguments.end(), pass.fire.begin(), pass.fire.end());
-  study.run_arguments.insert(study.run_arguments.end(), pass.dem.begin(), pass.dem.end());
-  study.command = fmt::format("bijam converge --seeds {} --rates {} --damping {} -o {}{}{}", seeds_,
-                              rates_, damping_, output_, study.run_arguments.empty() ? "" : " ",
-                              joined(study.run_arguments));
-  study.fire_resolution = first.settings_of<FireSettings>().j1_resolution;
-  study.dem_resolution = tasks.back().spec.settings_of<DemSettings>().sample_dphi;
-
+  const std::vector<ConvergenceRun> runs = convergence_runs(batch, outcome);
+  const ConvergenceStudy study =
+      convergence_study(batch, pass, seeds, rates, dampings,
+                        fmt::format("bijam converge --seeds {} --rates {} --damping {} -o {}",
+                                    seeds_, rates_, damping_, output_));
   ConvergenceOptions options;
   options.tolerance = tolerance_;
   const ConvergenceAnalysis analysis = analyse_convergence(study, runs, options);
   write_convergence_file(output_, study, runs, analysis, options);
   write_convergence_report(folder, output_, study, analysis, options, format);
-
-  nlohmann::json lines = nlohmann::json::array();
-  std::vector<std::string> table;
-  if (json_) {
-    for (const ConvergenceLine& l : analysis.lines)
-      lines.push_back(line_json(l));
-  } else {
-    table = convergence_table(analysis);
-    for (const std::string& line : count_trend_lines(analysis.counts))
-      table.push_back(line);
-    for (const std::string& n : analysis.notes)
-      table.push_back("note: " + n);
-  }
-  print_study_result(json_, output_, folder,
-                     {analysis.runs, analysis.failed, analysis.unconverged, analysis.notes},
-                     outcome, lines, table, {{"counts", count_trends_json(analysis.counts)}});
+  print_convergence(json_, output_, folder, analysis, outcome);
   return analysis.failed + analysis.unconverged > 0 ? 3 : 0;
 }
 

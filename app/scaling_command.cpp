@@ -87,6 +87,172 @@ void refuse_owned(const std::vector<std::string>& extras) {
         bad(fmt::format("{}: {}", name, why));
 }
 
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+// What each run is, index for index with the study's tasks.
+struct Info {
+  std::size_t n;
+  std::uint64_t seed;
+  std::string protocol;
+};
+
+struct ScalingTasks {
+  std::vector<BatchTask> tasks;
+  std::vector<Info> info;
+};
+
+ScalingTasks scaling_tasks(const std::vector<std::string>& extras,
+                           const std::vector<std::size_t>& sizes,
+                           const std::vector<std::uint64_t>& seeds,
+                           const std::vector<std::string>& protocols, std::size_t above_points) {
+  ScalingTasks out;
+  // Largest N first, so that parallel jobs do not end waiting for one long run.
+  std::vector<std::size_t> largest_first = sizes;
+  std::sort(largest_first.rbegin(), largest_first.rend());
+  for (std::size_t n : largest_first)
+    for (const std::string& p : protocols)
+      for (std::uint64_t s : seeds) {
+        BatchTask b;
+        b.arguments = extras;
+        b.arguments.insert(b.arguments.end(), {"--backend", "fire", "-N", std::to_string(n),
+                                               "--seed", std::to_string(s), "--protocol", p,
+                                               "--above-points", std::to_string(above_points)});
+        b.name = fmt::format("{}-N{}-seed{}", p, n, s);
+        try {
+          b.spec = run_spec_from_arguments(b.arguments);
+        } catch (const InputError& e) {
+          bad(fmt::format("the runs at N = {}: {}", n, e.what()));
+        }
+        b.cost_class = p;
+        b.cost = static_cast<double>(n);
+        out.tasks.push_back(std::move(b));
+        out.info.push_back({n, s, p});
+      }
+  return out;
+}
+
+// "256,512 1024" -> {"256", "512", "1024"}: a list as the scaling file stores it.
+std::vector<std::string> stored_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : text + ",") {
+    if (c == ',' || c == ' ') {
+      if (!item.empty())
+        out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  return out;
+}
+
+template <class List> std::vector<std::string> text_of(const List& list) {
+  std::vector<std::string> out;
+  for (const auto& x : list)
+    out.push_back(fmt::format("{}", x));
+  return out;
+}
+
+// --resume of an existing scaling file continues that study, never another.
+void check_scaling_resume(const std::string& output, const std::vector<std::string>& extras,
+                          const RunRequest& rq, const std::vector<std::size_t>& sizes,
+                          const std::vector<std::uint64_t>& seeds,
+                          const std::vector<std::string>& protocols) {
+  const hdf5::File f = hdf5::File::open(output);
+  StudyIdentity old, asked;
+  old.fixed = {{"the composition",
+                fmt::format("delta {}, X_S {}", f.get_double("delta"), f.get_double("xs"))},
+               {"contact", f.get_string("contact")},
+               {"run options", fmt::format("'{}'", f.get_string("run_arguments"))}};
+  old.growing = {{"size", stored_list(f.get_string("sizes"))},
+                 {"seed", stored_list(f.get_string("seeds"))},
+                 {"protocol", stored_list(f.get_string("protocols"))}};
+  asked.fixed = {
+      {"the composition", fmt::format("delta {}, X_S {}", rq.composition.delta, rq.composition.xs)},
+      {"contact", contact_law_name(rq.contact)},
+      {"run options", fmt::format("'{}'", joined(extras))}};
+  asked.growing = {{"size", text_of(sizes)}, {"seed", text_of(seeds)}, {"protocol", protocols}};
+  check_resume_matches(output, old, asked);
+}
+
+std::vector<ScalingRun> scaling_runs(const ScalingTasks& batch, const BatchOutcome& outcome) {
+  std::vector<ScalingRun> runs;
+  for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
+    const Info& t = batch.info[k];
+    if (!outcome.parts[k].empty())
+      runs.push_back(
+          finished_scaling_run(read_run_file(outcome.parts[k]), t.n, t.protocol, outcome.parts[k]));
+    else
+      runs.push_back(failed_scaling_run(t.n, t.seed, t.protocol, outcome.errors[k]));
+  }
+  return runs;
+}
+
+// `command` is the command line up to the run options, which this appends.
+ScalingStudy scaling_study(const ScalingTasks& batch, const std::vector<std::string>& extras,
+                           const std::vector<std::size_t>& sizes,
+                           const std::vector<std::uint64_t>& seeds,
+                           const std::vector<std::string>& protocols, const std::string& command) {
+  ScalingStudy study;
+  const RunSpec& largest = batch.tasks.front().spec;
+  study.delta = largest.request.composition.delta;
+  study.xs = largest.request.composition.xs;
+  study.fn = largest.request.composition.fn;
+  study.contact = contact_law_name(largest.request.contact);
+  study.pressure_exponent = contact_law_info(largest.request.contact).force_exponent;
+  study.sizes = sizes;
+  study.seeds = seeds;
+  study.protocols = protocols;
+  study.run_arguments = extras;
+  study.command = command;
+  for (const std::string& a : extras)
+    study.command += " " + a;
+  study.j1_resolution = largest.settings_of<FireSettings>().j1_resolution;
+  study.j2_resolution = largest.settings_of<FireSettings>().j2_resolution;
+  return study;
+}
+
+nlohmann::json number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+nlohmann::json size_fit_json(const FiniteSizeFit& f) {
+  return nlohmann::json{{"ok", f.ok},
+                        {"nu", f.ok ? number(f.nu) : nlohmann::json(nullptr)},
+                        {"phi_inf", f.ok ? number(f.phi_inf) : nlohmann::json(nullptr)},
+                        {"phi_inf_error", f.ok ? number(f.phi_inf_error) : nlohmann::json()},
+                        {"reason", f.reason}};
+}
+
+// One transition's line of --json: phi_J per N, the two N -> infinity fits, the exponents.
+nlohmann::json line_json(const TransitionScaling& l) {
+  nlohmann::json n = nlohmann::json::array(), exps = nlohmann::json::object();
+  for (const SizeRow& r : l.sizes)
+    n.push_back({{"N", r.n},
+                 {"found", r.found},
+                 {"runs", r.runs},
+                 {"mean", r.found ? number(r.stat.mean) : nlohmann::json(nullptr)},
+                 {"std", r.found > 1 ? number(r.stat.std) : nlohmann::json(nullptr)}});
+  for (const ExponentLine& e : l.exponents)
+    exps[e.name] = {{"label", e.label},
+                    {"mean", e.mean.count ? number(e.mean.mean) : nlohmann::json(nullptr)},
+                    {"sem", e.mean.count ? number(e.mean.sem) : nlohmann::json(nullptr)},
+                    {"runs", e.mean.count},
+                    {"min_N", e.min_n_used}};
+  return {{"transition", l.transition},
+          {"protocol", l.protocol},
+          {"sizes", n},
+          {"free_nu", size_fit_json(l.free_nu)},
+          {"fixed_nu", size_fit_json(l.fixed_nu)},
+          {"exponents", exps}};
+}
+
 } // namespace
 
 ScalingCommand::ScalingCommand(CLI::App& parent) {
@@ -159,118 +325,26 @@ int ScalingCommand::execute() const {
     bad(fmt::format("--z-fit-min = {} must lie in [1e-8, 1e-2]", z_fit_min_));
   const std::vector<std::string> extras = command_->remaining();
   refuse_owned(extras);
-
-  std::vector<BatchTask> tasks;
-  struct Info {
-    std::size_t n;
-    std::uint64_t seed;
-    std::string protocol;
-  };
-  std::vector<Info> info;
-  // Largest N first, so that parallel jobs do not end waiting for one long run.
-  std::vector<std::size_t> largest_first = sizes;
-  std::sort(largest_first.rbegin(), largest_first.rend());
-  for (std::size_t n : largest_first)
-    for (const std::string& p : protocols)
-      for (std::uint64_t s : seeds) {
-        BatchTask b;
-        b.arguments = extras;
-        b.arguments.insert(b.arguments.end(), {"--backend", "fire", "-N", std::to_string(n),
-                                               "--seed", std::to_string(s), "--protocol", p,
-                                               "--above-points", std::to_string(above_points_)});
-        b.name = fmt::format("{}-N{}-seed{}", p, n, s);
-        try {
-          b.spec = run_spec_from_arguments(b.arguments);
-        } catch (const InputError& e) {
-          bad(fmt::format("the runs at N = {}: {}", n, e.what()));
-        }
-        b.cost_class = p;
-        b.cost = static_cast<double>(n);
-        tasks.push_back(std::move(b));
-        info.push_back({n, s, p});
-      }
+  const ScalingTasks batch = scaling_tasks(extras, sizes, seeds, protocols, above_points_);
 
   std::vector<std::string> inputs;
   for (std::size_t k = 0; k + 1 < extras.size(); ++k)
     if (extras[k] == "--init")
       inputs.push_back(extras[k + 1]);
-  if (resume_ && is_scaling_file(output_)) {
-    const auto split = [](const std::string& text) {
-      std::vector<std::string> out;
-      std::string item;
-      for (char c : text + ",") {
-        if (c == ',' || c == ' ') {
-          if (!item.empty())
-            out.push_back(item);
-          item.clear();
-        } else {
-          item += c;
-        }
-      }
-      return out;
-    };
-    const auto text_of = [](const auto& list) {
-      std::vector<std::string> out;
-      for (const auto& x : list)
-        out.push_back(fmt::format("{}", x));
-      return out;
-    };
-    const hdf5::File f = hdf5::File::open(output_);
-    StudyIdentity old, asked;
-    old.fixed = {{"the composition",
-                  fmt::format("delta {}, X_S {}", f.get_double("delta"), f.get_double("xs"))},
-                 {"contact", f.get_string("contact")},
-                 {"run options", fmt::format("'{}'", f.get_string("run_arguments"))}};
-    old.growing = {{"size", split(f.get_string("sizes"))},
-                   {"seed", split(f.get_string("seeds"))},
-                   {"protocol", split(f.get_string("protocols"))}};
-    const RunRequest& rq = tasks.front().spec.request;
-    std::string args;
-    for (const std::string& a : extras)
-      args += (args.empty() ? "" : " ") + a;
-    asked.fixed = {{"the composition",
-                    fmt::format("delta {}, X_S {}", rq.composition.delta, rq.composition.xs)},
-                   {"contact", contact_law_name(rq.contact)},
-                   {"run options", fmt::format("'{}'", args)}};
-    asked.growing = {{"size", text_of(sizes)}, {"seed", text_of(seeds)}, {"protocol", protocols}};
-    check_resume_matches(output_, old, asked);
-  }
+  if (resume_ && is_scaling_file(output_))
+    check_scaling_resume(output_, extras, batch.tasks.front().spec.request, sizes, seeds,
+                         protocols);
   // Held to the end: a second scaling (or --resume) of this output is refused.
   const StudyDriver driver(
       {output_, OutputKind::Scaling, inputs, force_, resume_, report_, scaling_report_marker});
   const fs::path& folder = driver.report_folder();
-  const BatchOutcome outcome = driver.run(tasks, jobs_, "scaling", quiet_);
+  const BatchOutcome outcome = driver.run(batch.tasks, jobs_, "scaling", quiet_);
 
-  std::vector<ScalingRun> runs;
-  for (std::size_t k = 0; k < tasks.size(); ++k) {
-    const Info& t = info[k];
-    if (!outcome.parts[k].empty())
-      runs.push_back(
-          finished_scaling_run(read_run_file(outcome.parts[k]), t.n, t.protocol, outcome.parts[k]));
-    else
-      runs.push_back(failed_scaling_run(t.n, t.seed, t.protocol, outcome.errors[k]));
-  }
-
-  ScalingStudy study;
-  const RunSpec& largest = tasks.front().spec;
-  study.delta = largest.request.composition.delta;
-  study.xs = largest.request.composition.xs;
-  study.fn = largest.request.composition.fn;
-  study.contact = contact_law_name(largest.request.contact);
-  study.pressure_exponent = contact_law_info(largest.request.contact).force_exponent;
-  study.sizes = sizes;
-  study.seeds = seeds;
-  study.protocols = protocols;
-  study.run_arguments = extras;
-  std::string args;
-  for (const std::string& a : extras)
-    args += " " + a;
-  study.command = fmt::format("bijam scaling --sizes {} --seeds {} --protocols {} --above-points "
-                              "{} -o {}{}",
-                              sizes_, seeds_, protocols_, above_points_, output_, args);
-  study.j1_resolution = largest.settings_of<FireSettings>().j1_resolution;
-  study.j2_resolution = largest.settings_of<FireSettings>().j2_resolution;
-
+  const std::vector<ScalingRun> runs = scaling_runs(batch, outcome);
+  const ScalingStudy study = scaling_study(
+      batch, extras, sizes, seeds, protocols,
+      fmt::format("bijam scaling --sizes {} --seeds {} --protocols {} --above-points {} -o {}",
+                  sizes_, seeds_, protocols_, above_points_, output_));
   ScalingOptions options;
   options.fixed_nu = nu_;
   options.exponent_min_n = exponent_min_n_;
@@ -280,39 +354,9 @@ int ScalingCommand::execute() const {
   write_scaling_report(folder, output_, study, runs, analysis, options, format);
 
   nlohmann::json lines = nlohmann::json::array();
-  if (json_) {
-    const auto number = [](double x) {
-      return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-    };
-    const auto size_fit = [&](const FiniteSizeFit& f) {
-      return nlohmann::json{{"ok", f.ok},
-                            {"nu", f.ok ? number(f.nu) : nlohmann::json(nullptr)},
-                            {"phi_inf", f.ok ? number(f.phi_inf) : nlohmann::json(nullptr)},
-                            {"phi_inf_error", f.ok ? number(f.phi_inf_error) : nlohmann::json()},
-                            {"reason", f.reason}};
-    };
-    for (const TransitionScaling& l : analysis.lines) {
-      nlohmann::json n = nlohmann::json::array(), exps = nlohmann::json::object();
-      for (const SizeRow& r : l.sizes)
-        n.push_back({{"N", r.n},
-                     {"found", r.found},
-                     {"runs", r.runs},
-                     {"mean", r.found ? number(r.stat.mean) : nlohmann::json(nullptr)},
-                     {"std", r.found > 1 ? number(r.stat.std) : nlohmann::json(nullptr)}});
-      for (const ExponentLine& e : l.exponents)
-        exps[e.name] = {{"label", e.label},
-                        {"mean", e.mean.count ? number(e.mean.mean) : nlohmann::json(nullptr)},
-                        {"sem", e.mean.count ? number(e.mean.sem) : nlohmann::json(nullptr)},
-                        {"runs", e.mean.count},
-                        {"min_N", e.min_n_used}};
-      lines.push_back({{"transition", l.transition},
-                       {"protocol", l.protocol},
-                       {"sizes", n},
-                       {"free_nu", size_fit(l.free_nu)},
-                       {"fixed_nu", size_fit(l.fixed_nu)},
-                       {"exponents", exps}});
-    }
-  }
+  if (json_)
+    for (const TransitionScaling& l : analysis.lines)
+      lines.push_back(line_json(l));
   print_study_result(json_, output_, folder,
                      {analysis.runs, analysis.failed, analysis.unconverged, analysis.notes},
                      outcome, lines,
