@@ -1,6 +1,7 @@
 #pragma once
 
 #include "packing/named_registry.hpp"
+#include "packing/pair_law.hpp"
 
 #include <string>
 #include <string_view>
@@ -9,11 +10,9 @@
 
 // The registry of contact laws, generic over the list of laws so that a test can
 // register one of its own beside the built-in ones. A law is a small struct that
-// knows one pair (HOOMD's evaluator): pair(alpha, reff) -> PairTerms,
-// secant_stiffness, tangent_stiffness, and as static members everything a
-// backend asks of it: name, constant_name (with constant()), time_unit,
-// force_exponent, closed_form_psi_per_beta, dem_pressure_threshold. The force
-// loops are templated on it and reached through std::visit, once per loop.
+// knows one pair: the PairLaw concept (pair_law.hpp) says what it must have, with a
+// guide to writing one, and every entry of the list is checked against it at compile
+// time. The force loops are templated on it and reached through std::visit, once per loop.
 namespace bijam {
 
 // What a backend records and decides from a law, without knowing which it is.
@@ -29,7 +28,7 @@ struct ContactLawInfo {
 
 template <class Laws> struct LawRegistry;
 
-template <class... Laws> struct LawRegistry<std::variant<Laws...>> {
+template <PairLaw... Laws> struct LawRegistry<std::variant<Laws...>> {
   using Law = std::variant<Laws...>;
 
   static std::vector<std::string> names() { return {Laws::name...}; }

@@ -72,6 +72,10 @@ struct SpeciesGroup {
 
 } // namespace
 
+// One function of four passes (wrap, bin per size group, sweep the cells, order the pairs),
+// longer than the rest on purpose: the passes share the scratch arrays of the last build and
+// the sweep is the hot loop of every rebuild, tuned as it stands (bench_force_loop measures
+// the list's cost per disk, bench/PERFORMANCE.md); a split would need that benchmark first.
 void NeighbourList::build(const Packing& p) {
   const std::size_t n = p.size();
   const double box = p.box;

@@ -50,6 +50,27 @@ struct HookeanCutoff {
   }
 };
 
+// A law with its energy but without the stiffnesses the damping and the Hessian need, or
+// without a name: not a contact law, and the registry refuses it at compile time.
+struct WithoutStiffness {
+  static constexpr const char* name = "half";
+  static constexpr const char* constant_name = "k";
+  double constant() const { return 1.0; }
+  static constexpr const char* time_unit = "sqrt(m_L / k)";
+  static constexpr double force_exponent = 1.0;
+  static constexpr double closed_form_psi_per_beta = -2.0;
+  static constexpr double dem_pressure_threshold = 2e-5;
+  PairTerms pair(double alpha, double) const { return {alpha, 0.5 * alpha * alpha}; }
+};
+struct WithoutName {
+  double constant() const { return 1.0; }
+  PairTerms pair(double alpha, double) const { return {alpha, 0.5 * alpha * alpha}; }
+  double secant_stiffness(double, double) const { return 1.0; }
+  double tangent_stiffness(double, double) const { return 1.0; }
+};
+static_assert(PairLaw<Harmonic> && PairLaw<Hertz> && PairLaw<HookeanCutoff>);
+static_assert(!PairLaw<WithoutStiffness> && !PairLaw<WithoutName>);
+
 // The registration of the test: the built-in list plus one entry.
 using TestLaw = std::variant<Harmonic, Hertz, HookeanCutoff>;
 using TestLaws = LawRegistry<TestLaw>;
