@@ -285,16 +285,16 @@ void check_convergence_resume(const std::string& output, const PassThrough& pass
 
 std::vector<ConvergenceRun> convergence_runs(const ConvergeTasks& batch,
                                              const BatchOutcome& outcome) {
-  std::vector<ConvergenceRun> runs;
-  for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
-    const TaskInfo& t = batch.info[k];
-    if (!outcome.parts[k].empty())
-      runs.push_back(
-          finished_run(read_run_file(outcome.parts[k]), t.damping, t.rate, outcome.parts[k]));
-    else
-      runs.push_back(failed_run(t.seed, t.backend, t.damping, t.rate, outcome.errors[k]));
-  }
-  return runs;
+  return study_runs(
+      outcome,
+      [&](std::size_t k, const std::string& part) {
+        const TaskInfo& t = batch.info[k];
+        return finished_run(read_run_file(part), t.damping, t.rate, part);
+      },
+      [&](std::size_t k, const std::string& error) {
+        const TaskInfo& t = batch.info[k];
+        return failed_run(t.seed, t.backend, t.damping, t.rate, error);
+      });
 }
 
 // `command` is the command line up to the run options, which this appends.
@@ -395,10 +395,7 @@ int ConvergeCommand::execute() const {
   const PassThrough pass = split_run_options(command_->remaining());
   const ConvergeTasks batch = converge_tasks(pass, seeds, rates, dampings);
 
-  std::vector<std::string> inputs;
-  for (std::size_t k = 0; k + 1 < pass.common.size(); ++k)
-    if (pass.common[k] == "--init")
-      inputs.push_back(pass.common[k + 1]);
+  const std::vector<std::string> inputs = option_values(pass.common, "--init");
   if (resume_ && is_convergence_file(output_))
     check_convergence_resume(output_, pass, batch.tasks.front().spec.request, seeds, rates,
                              dampings);

@@ -182,16 +182,16 @@ void check_scaling_resume(const std::string& output, const std::vector<std::stri
 }
 
 std::vector<ScalingRun> scaling_runs(const ScalingTasks& batch, const BatchOutcome& outcome) {
-  std::vector<ScalingRun> runs;
-  for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
-    const Info& t = batch.info[k];
-    if (!outcome.parts[k].empty())
-      runs.push_back(
-          finished_scaling_run(read_run_file(outcome.parts[k]), t.n, t.protocol, outcome.parts[k]));
-    else
-      runs.push_back(failed_scaling_run(t.n, t.seed, t.protocol, outcome.errors[k]));
-  }
-  return runs;
+  return study_runs(
+      outcome,
+      [&](std::size_t k, const std::string& part) {
+        const Info& t = batch.info[k];
+        return finished_scaling_run(read_run_file(part), t.n, t.protocol, part);
+      },
+      [&](std::size_t k, const std::string& error) {
+        const Info& t = batch.info[k];
+        return failed_scaling_run(t.n, t.seed, t.protocol, error);
+      });
 }
 
 // `command` is the command line up to the run options, which this appends.
@@ -327,10 +327,7 @@ int ScalingCommand::execute() const {
   refuse_owned(extras);
   const ScalingTasks batch = scaling_tasks(extras, sizes, seeds, protocols, above_points_);
 
-  std::vector<std::string> inputs;
-  for (std::size_t k = 0; k + 1 < extras.size(); ++k)
-    if (extras[k] == "--init")
-      inputs.push_back(extras[k + 1]);
+  const std::vector<std::string> inputs = option_values(extras, "--init");
   if (resume_ && is_scaling_file(output_))
     check_scaling_resume(output_, extras, batch.tasks.front().spec.request, sizes, seeds,
                          protocols);

@@ -64,4 +64,13 @@ std::size_t usable_cpus() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+std::vector<std::string> option_values(const std::vector<std::string>& args,
+                                       const std::string& name) {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k + 1 < args.size(); ++k)
+    if (args[k] == name)
+      out.push_back(args[k + 1]);
+  return out;
+}
+
 } // namespace bijam::app

@@ -51,6 +51,24 @@ struct StudyIdentity {
 void check_resume_matches(const std::string& output, const StudyIdentity& on_disk,
                           const StudyIdentity& asked);
 
+// The values a run option is given in `args` ("--init A ... --init B" -> {A, B}): the files a
+// study's runs read.
+std::vector<std::string> option_values(const std::vector<std::string>& args,
+                                       const std::string& name);
+
+// The study's runs from its finished batch, index for index with its tasks: finished(k, part)
+// for a task that wrote its part file, failed(k, error) for one that did not.
+template <class Finished, class Failed>
+auto study_runs(const BatchOutcome& outcome, Finished finished, Failed failed) {
+  std::vector<decltype(finished(std::size_t{}, outcome.parts.front()))> runs;
+  for (std::size_t k = 0; k < outcome.parts.size(); ++k)
+    if (!outcome.parts[k].empty())
+      runs.push_back(finished(k, outcome.parts[k]));
+    else
+      runs.push_back(failed(k, outcome.errors[k]));
+  return runs;
+}
+
 // The CPUs this process may run on (its affinity mask, as under taskset or a Slurm
 // allocation), at least 1.
 std::size_t usable_cpus();
