@@ -2,6 +2,7 @@
 // format added with one add() call is written and read by name, by extension and by content
 // through the io/ functions `bijam export` and `bijam analyse` use, and through those commands
 // themselves, run in-process; the packing comes back exactly.
+#include "cli_support.hpp"
 #include "in_process_support.hpp"
 #include "io/configuration_formats.hpp"
 #include "io/configuration_io.hpp"
@@ -22,6 +23,7 @@
 using namespace bijam;
 using namespace bijam::configuration_text;
 namespace fs = std::filesystem;
+using bijam::test::TempDir;
 
 namespace {
 
@@ -76,22 +78,6 @@ void register_columns() {
   (void)added;
 }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() / ("bijam_test_format_registry_" + std::to_string(::getpid()) +
-                                        "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
 // The positions wrapped into the box and the radii, as every format writes them, exactly.
 void require_same_disks(const Packing& original, const Packing& back) {
   REQUIRE(back.size() == original.size());
@@ -125,7 +111,7 @@ TEST_CASE("a registered format is found by name, by extension and by content", "
     labels.z.push_back(static_cast<int>(i % 6));
     labels.cls.push_back(static_cast<int>(i % 3));
   }
-  TempDir dir;
+  TempDir dir("format_registry");
   // By name into a file of no known extension, read back by its content.
   const std::string untyped = dir.file("packing.txt");
   write_configuration_file(untyped, p, "columns", labels);
@@ -154,7 +140,7 @@ TEST_CASE("a registered format is found by name, by extension and by content", "
 TEST_CASE("bijam export and analyse, run in-process, write and read a registered format",
           "[formats]") {
   register_columns();
-  TempDir dir;
+  TempDir dir("format_registry");
   const std::string run = dir.file("run.h5");
   const bijam::test::InProcess made = bijam::test::run_in_process(
       {"run", "--delta", "0.5", "--xs", "0.3", "-N", "16", "--seed", "3", "-o", run, "--quiet"});
