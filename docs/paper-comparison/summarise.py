@@ -17,7 +17,7 @@ import sys
 DIAGRAMS = [("dem5000", "DEM, paper damping, N = 5000"),
             ("fire5000-corner", "FIRE, N = 5000 (corner)"),
             ("fire1000", "FIRE, N = 1000 (equivalence grid)")]
-GRIDS = ["paper-dem", "paper-dem-corner", "paper-fire-corner", "crosscheck-fire"]
+GRIDS = ["paper-dem", "paper-dem-corner", "paper-dem-valley", "paper-fire-corner", "crosscheck-fire"]
 
 
 def sign_test_p(plus, minus):
