@@ -188,15 +188,7 @@ void write_analysis_file(const std::string& path, const AnalysisRecord& record) 
 }
 
 bool is_analysis_file(const std::string& path) {
-  if (!hdf5::File::is_hdf5(path))
-    return false;
-  try {
-    const hdf5::File f = hdf5::File::open(path);
-    return f.has_attribute("kind") && f.attribute_kind("kind") == hdf5::AttributeKind::String &&
-           f.get_string("kind") == analysis_kind;
-  } catch (const std::exception&) {
-    return false;
-  }
+  return hdf5::File::is_of_kind(path, analysis_kind);
 }
 
 StoredAnalysis read_analysis_file(const std::string& path) {

@@ -329,6 +329,18 @@ bool File::is_hdf5(const std::string& path) {
   return rc > 0;
 }
 
+bool File::is_of_kind(const std::string& path, const std::string& kind) {
+  if (!is_hdf5(path))
+    return false;
+  try {
+    const File f = open(path);
+    return f.has_attribute("kind") && f.attribute_kind("kind") == AttributeKind::String &&
+           f.get_string("kind") == kind;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 void File::close() {
   if (!handle_.valid())
     return;

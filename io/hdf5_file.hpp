@@ -128,6 +128,9 @@ public:
   static File open(const std::string& path, Access access = Access::ReadOnly);
   // Whether the file exists and has an HDF5 signature (no exception for other files).
   static bool is_hdf5(const std::string& path);
+  // Whether the file is HDF5 with a string attribute "kind" equal to `kind`: how every bijam
+  // file is recognised (a run, sweep, convergence, scaling or analysis file); never throws.
+  static bool is_of_kind(const std::string& path, const std::string& kind);
 
   // Flushes and closes, throwing if that fails; the destructor closes silently.
   void close();

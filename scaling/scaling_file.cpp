@@ -195,15 +195,7 @@ void write_scaling_file(const std::string& path, const ScalingStudy& study,
 }
 
 bool is_scaling_file(const std::string& path) {
-  if (!hdf5::File::is_hdf5(path))
-    return false;
-  try {
-    const hdf5::File f = hdf5::File::open(path);
-    return f.has_attribute("kind") && f.attribute_kind("kind") == hdf5::AttributeKind::String &&
-           f.get_string("kind") == scaling_kind;
-  } catch (const hdf5::Error&) {
-    return false;
-  }
+  return hdf5::File::is_of_kind(path, scaling_kind);
 }
 
 } // namespace bijam

@@ -71,14 +71,7 @@ void write_sweep_file(const std::string& path, const SweepHeader& header,
 }
 
 bool is_sweep_file(const std::string& path) {
-  if (!hdf5::File::is_hdf5(path))
-    return false;
-  try {
-    const hdf5::File f = hdf5::File::open(path);
-    return f.has_attribute("kind") && f.get_string("kind") == sweep_kind;
-  } catch (const std::exception&) {
-    return false;
-  }
+  return hdf5::File::is_of_kind(path, sweep_kind);
 }
 
 SweepContents read_sweep_file(const std::string& path) {
