@@ -3,12 +3,14 @@
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
+#include "run_parameters_support.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
 using namespace bijam;
+using bijam::test::number;
 
 namespace {
 
@@ -18,14 +20,6 @@ RunRequest small_request(const std::string& contact, std::size_t n, std::uint64_
   r.seed = seed;
   r.contact = contact_law_from_name(contact);
   return r;
-}
-
-double number(const RunResult& r, const std::string& key) {
-  const ParameterValue* v = r.parameters.find(key);
-  REQUIRE(v);
-  if (const auto* d = std::get_if<double>(v))
-    return *d;
-  return static_cast<double>(std::get<std::int64_t>(*v));
 }
 
 // The DEM's rigidity rule as the run recorded it.

@@ -6,6 +6,7 @@
 #include "dem/dem_stages.hpp"
 #include "packing/composition.hpp"
 #include "packing/error.hpp"
+#include "run_parameters_support.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +14,7 @@
 #include <vector>
 
 using namespace bijam;
+using bijam::test::number;
 
 namespace {
 
@@ -50,14 +52,6 @@ DemSettings fast(const std::string& protocol) {
   s.damping = DampingRegime::Overdamped;
   s.decompression_margin = 0;
   return s;
-}
-
-double number(const RunResult& r, const std::string& key) {
-  const ParameterValue* v = r.parameters.find(key);
-  REQUIRE(v);
-  if (const auto* d = std::get_if<double>(v))
-    return *d;
-  return static_cast<double>(std::get<std::int64_t>(*v));
 }
 
 } // namespace
