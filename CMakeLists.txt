@@ -68,6 +68,9 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Threads inside one run (packing/loop_threads.cpp, the only file with an OpenMP pragma): GCC's
+# own libgomp, no package beyond the compiler.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 option(BIJAM_BUILD_TESTS "build the test suite (needs Catch2)" ON)
 if(BIJAM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
@@ -98,6 +101,7 @@ configure_file(packing/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pack
 # #include against them): a folder includes only what it links, directly or
 # through the folders it links.
 bijam_library(packing Eigen3::Eigen fmt::fmt)
+target_link_libraries(bijam_packing PRIVATE OpenMP::OpenMP_CXX)
 target_include_directories(bijam_packing PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 # The source commit every output records (packing/provenance.hpp), refreshed at every build.
 add_custom_target(bijam_git_commit

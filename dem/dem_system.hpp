@@ -5,6 +5,7 @@
 #include "dem/instability.hpp"
 #include "packing/contact_law.hpp"
 #include "packing/elastic_force_kernel.hpp"
+#include "packing/loop_threads.hpp"
 #include "packing/magnitude_key.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
@@ -145,9 +146,9 @@ private:
 // gradient of the energy they descend), the dashpot a policy of the same loop.
 template <class Law>
 void DemSystem::compute_forces(const Law& law, const double* v, double strain_rate) {
-  pair_terms_into(packing_, list_, law, scratch_, v, Dashpot{strain_rate, psi_, dt_});
   const double limit = guard_ > 0.0 ? guard_ * d_min_ : std::numeric_limits<double>::infinity();
-  beyond_guard_ = scatter_pair_forces(list_, scratch_, force_, limit);
+  beyond_guard_ = pair_forces_counting_overlaps(packing_, list_, law, force_, scratch_, v,
+                                                Dashpot{strain_rate, psi_, dt_}, limit);
 }
 
 template <class Law, class Box, class After>
@@ -170,14 +171,18 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     const double l_new = box.box(t_new);
     const double s = l_new / packing_.box;
     // The prediction needs only F(t), so it rides along with the first kick.
-    std::int32_t fastest = 0;
-    for (std::size_t q = 0; q < n2; ++q) {
-      const double kick = h * f[q] * im[q];
-      v[q] = c * v[q] + kick;
-      x[q] = (x[q] + dt * v[q]) * s;
-      vp[q] = c * (v[q] + kick);
-      fastest = std::max(fastest, magnitude_key(v[q]));
-    }
+    const std::int32_t fastest =
+        parallel_max(n2, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
+          std::int32_t part = 0;
+          for (std::size_t q = begin; q < end; ++q) {
+            const double kick = h * f[q] * im[q];
+            v[q] = c * v[q] + kick;
+            x[q] = (x[q] + dt * v[q]) * s;
+            vp[q] = c * (v[q] + kick);
+            part = std::max(part, magnitude_key(v[q]));
+          }
+          return part;
+        });
     // In units of the box, each coordinate moved by dt v / L (the rescaling
     // apart), so no disk moved further than sqrt(2) dt max |v_q| / L: the list
     // skips its sweep over the displacements until these steps add up.
@@ -187,11 +192,15 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     compute_forces(law, vp, box.strain_rate(t_new));
     // Counting, not testing, keeps the loop free of exits (and SIMD); v * 0 is
     // not 0 exactly when v is NaN or infinite.
-    std::size_t not_finite = 0;
-    for (std::size_t q = 0; q < n2; ++q) {
-      v[q] = c * (v[q] + h * f[q] * im[q]);
-      not_finite += v[q] * 0.0 == 0.0 ? 0 : 1;
-    }
+    const std::size_t not_finite =
+        parallel_max(n2, std::size_t{0}, [&](std::size_t begin, std::size_t end) {
+          std::size_t part = 0;
+          for (std::size_t q = begin; q < end; ++q) {
+            v[q] = c * (v[q] + h * f[q] * im[q]);
+            part += v[q] * 0.0 == 0.0 ? 0 : 1;
+          }
+          return part;
+        });
     t_ = t_new;
     ++steps_;
     if (not_finite > 0 || beyond_guard_ > 0)

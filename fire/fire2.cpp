@@ -3,6 +3,7 @@
 #include "fire/builtin_minimisers.hpp"
 #include "fire/stopping_rule.hpp"
 #include "packing/error.hpp"
+#include "packing/loop_threads.hpp"
 #include "packing/magnitude_key.hpp"
 #include "packing/pair_forces.hpp"
 
@@ -96,6 +97,26 @@ StepSums step_sums(const double* f, const double* v, std::size_t dofs) {
   return s;
 }
 
+StepSums add_step_sums(StepSums total, const StepSums& chunk) {
+  total.power += chunk.power;
+  total.force_norm2 += chunk.force_norm2;
+  total.velocity_norm2 += chunk.velocity_norm2;
+  total.max_force2 = chunk.max_force2 > total.max_force2 ? chunk.max_force2 : total.max_force2;
+  return total;
+}
+
+// step_sums in chunks of reduction_chunk coordinates (an even number: whole disks), added in
+// chunk order, so the sums are those of one thread on any number.
+StepSums chunked_step_sums(const double* f, const double* v, std::size_t dofs) {
+  static_assert(reduction_chunk % 2 == 0);
+  return chunked_sum(
+      dofs, StepSums{},
+      [&](std::size_t begin, std::size_t end) {
+        return step_sums(f + begin, v + begin, end - begin);
+      },
+      add_step_sums);
+}
+
 } // namespace
 
 MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const MinimiserSettings& s) {
@@ -124,7 +145,7 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
     const double* f = force_.data();
 
     // Power, |F|^2, |v|^2 and the convergence test in one sweep over the new forces.
-    const StepSums sums = step_sums(f, v, dofs);
+    const StepSums sums = chunked_step_sums(f, v, dofs);
     double power = sums.power;
     const double force_norm2 = sums.force_norm2;
     double velocity_norm2 = sums.velocity_norm2;
@@ -168,12 +189,16 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
         alpha = p_.alpha_start;
       }
       // Undo half of the last move, which overshot: the paper's inertia correction.
-      std::int32_t fastest = 0;
-      for (std::size_t k = 0; k < dofs; ++k) {
-        x[k] -= 0.5 * dt * v[k];
-        fastest = std::max(fastest, magnitude_key(v[k]));
-        v[k] = 0.0;
-      }
+      const std::int32_t fastest =
+          parallel_max(dofs, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
+            std::int32_t part = 0;
+            for (std::size_t k = begin; k < end; ++k) {
+              x[k] -= 0.5 * dt * v[k];
+              part = std::max(part, magnitude_key(v[k]));
+              v[k] = 0.0;
+            }
+            return part;
+          });
       undone = 0.5 * dt * above_magnitude_key(fastest);
       power = 0.0;
       velocity_norm2 = 0.0;
@@ -185,13 +210,17 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
         std::max(0.0, velocity_norm2 + 2.0 * dt * power + dt * dt * force_norm2);
     const double keep = 1.0 - alpha;
     const double steer = force_norm2 > 0.0 ? alpha * std::sqrt(kicked_norm2 / force_norm2) : 0.0;
-    std::int32_t fastest = 0;
-    for (std::size_t k = 0; k < dofs; ++k) {
-      const double kicked = v[k] + dt * f[k];
-      v[k] = keep * kicked + steer * f[k];
-      x[k] += dt * v[k];
-      fastest = std::max(fastest, magnitude_key(v[k]));
-    }
+    const std::int32_t fastest =
+        parallel_max(dofs, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
+          std::int32_t part = 0;
+          for (std::size_t k = begin; k < end; ++k) {
+            const double kicked = v[k] + dt * f[k];
+            v[k] = keep * kicked + steer * f[k];
+            x[k] += dt * v[k];
+            part = std::max(part, magnitude_key(v[k]));
+          }
+          return part;
+        });
     // Each coordinate moved by at most undone + dt max |v_k|, so no disk moved
     // further than sqrt(2) times that since the last evaluation: the list needs
     // no sweep over the displacements to know it.

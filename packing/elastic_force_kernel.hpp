@@ -1,11 +1,14 @@
 #pragma once
 
 #include "packing/contact_law.hpp"
+#include "packing/loop_threads.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/packing.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace bijam {
@@ -15,6 +18,18 @@ struct ForceSummary {
   double virial = 0.0;      // sum over contacts of F_ij |r_ij|
   std::size_t contacts = 0; // overlapping pairs
   double max_overlap = 0.0;
+};
+
+// How the second pass splits over T threads (detail::threaded_scatter). Part t owns disks
+// [disk_begin[t], disk_begin[t + 1]) and the pairs whose i is one of them, pairs
+// [pair_begin[t], pair_begin[t + 1]) (the list is ordered by i). A pair of part s whose j
+// belongs to part t != s is a crossing pair, listed in crossing[s * T + t], ascending: disks'
+// labels follow a Hilbert curve, so crossing pairs are few (the parts' borders).
+struct ThreadedScatterPlan {
+  std::uint64_t list_build_id = 0; // NeighbourList::build_id of the pairs planned for
+  std::size_t parts = 0, disks = 0;
+  std::vector<std::size_t> disk_begin, pair_begin;
+  std::vector<std::vector<std::uint32_t>> crossing;
 };
 
 // Per-pair results of the first pass of pair_forces_into, kept between calls so
@@ -29,7 +44,16 @@ struct PairScratch {
   std::uint64_t list_build_id = 0;               // NeighbourList::build_id of the near pairs
   std::vector<double> verlet_rsum, verlet_reff, verlet_pair_constant; // per Verlet pair
   std::uint64_t verlet_build_id = 0; // NeighbourList::verlet_build_id of those
+  ThreadedScatterPlan scatter_plan;
+  // Per chunk of reduction_chunk pairs, on threads: its totals, or its overlaps beyond a limit.
+  std::vector<ForceSummary> chunk_totals;
+  std::vector<std::size_t> chunk_beyond;
 };
+
+// The totals of pairs [begin, end) of the last first pass, in one chain in pair order; and
+// a chunk's totals added to a running total, as chunked_sum combines them.
+ForceSummary pair_summary_of(const PairScratch& scratch, std::size_t begin, std::size_t end);
+ForceSummary add_summaries(ForceSummary total, const ForceSummary& chunk);
 
 // What the minimisers see: the elastic force alone. A damped force loop (DEM)
 // passes a policy with damped = true,
@@ -126,13 +150,101 @@ void pair_constants(const Packing& p, const NeighbourList& list, const Damping& 
   scratch.rsum.resize(m);
   scratch.reff.resize(m);
   scratch.pair_constant.resize(Damping::damped ? m : 0);
-  for (std::size_t k = 0; k < m; ++k) {
-    scratch.rsum[k] = scratch.verlet_rsum[source[k]];
-    scratch.reff[k] = scratch.verlet_reff[source[k]];
-    if constexpr (Damping::damped)
-      scratch.pair_constant[k] = scratch.verlet_pair_constant[source[k]];
-  }
+  parallel_ranges(m, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      scratch.rsum[k] = scratch.verlet_rsum[source[k]];
+      scratch.reff[k] = scratch.verlet_reff[source[k]];
+      if constexpr (Damping::damped)
+        scratch.pair_constant[k] = scratch.verlet_pair_constant[source[k]];
+    }
+  });
   scratch.list_build_id = list.build_id();
+}
+
+// Brings the plan up to the list's near pairs, N disks and T parts.
+void plan_threaded_scatter(std::size_t disks, std::size_t parts, const NeighbourList& list,
+                           ThreadedScatterPlan& plan);
+
+// Part t's share of the second pass: its disks' forces, each the sum of its pair forces in
+// the pair list's order, as scatter_pair_forces adds them, so to the same bits. A disk's pair
+// forces come first from the crossing pairs of the parts before t (their pairs precede t's in
+// the list), then from t's own pairs, then from the crossing pairs of the parts after t.
+inline void scatter_part(const NeighbourList& list, const PairScratch& scratch, double* f,
+                         std::size_t t) {
+  const ThreadedScatterPlan& plan = scratch.scatter_plan;
+  const PairIndex* pairs = list.pairs().data();
+  const double* fx = scratch.fx.data();
+  const double* fy = scratch.fy.data();
+  const std::size_t first = plan.disk_begin[t], last = plan.disk_begin[t + 1];
+  std::fill(f + 2 * first, f + 2 * last, 0.0);
+  auto crossing_from = [&](std::size_t s) {
+    for (const std::uint32_t k : plan.crossing[s * plan.parts + t]) {
+      const std::uint32_t j = pairs[k].j;
+      f[2 * j] -= fx[k];
+      f[2 * j + 1] -= fy[k];
+    }
+  };
+  for (std::size_t s = 0; s < t; ++s)
+    crossing_from(s);
+  for (std::size_t k = plan.pair_begin[t]; k < plan.pair_begin[t + 1]; ++k) {
+    const std::uint32_t i = pairs[k].i, j = pairs[k].j;
+    f[2 * i] += fx[k];
+    f[2 * i + 1] += fy[k];
+    if (j >= first && j < last) {
+      f[2 * j] -= fx[k];
+      f[2 * j + 1] -= fy[k];
+    }
+  }
+  for (std::size_t s = t + 1; s < plan.parts; ++s)
+    crossing_from(s);
+}
+
+// The second pass on loop_threads() threads: force (2N entries, overwritten) from the last
+// first pass, each thread its own disks (no shared writes).
+inline void threaded_scatter(const NeighbourList& list, PairScratch& scratch,
+                             std::vector<double>& force) {
+  const std::size_t disks = force.size() / 2;
+  const std::size_t parts = threads_for(list.pairs().size());
+  plan_threaded_scatter(disks, parts, list, scratch.scatter_plan);
+  on_threads(parts,
+             [&](std::size_t t, std::size_t) { scatter_part(list, scratch, force.data(), t); });
+}
+
+// Whether the second pass is worth threads: one thread scatters, which reads each pair once.
+inline bool threaded_second_pass(std::size_t pairs) {
+  return threads_for(pairs) > 1;
+}
+
+// The first pass on loop_threads() threads, in chunks of reduction_chunk pairs, each thread a
+// run of whole chunks; on_chunk(c, begin, end) follows each chunk's terms on the same thread,
+// while they are still in its cache (sums read there cost no second sweep through memory).
+// Returns the number of chunks.
+template <class Law, class Damping, class OnChunk>
+std::size_t pair_terms_in_chunks(const Packing& p, const NeighbourList& list, const Law& law,
+                                 PairScratch& scratch, const double* v, const Damping& damping,
+                                 OnChunk&& on_chunk) {
+  const std::vector<PairIndex>& pairs = list.pairs();
+  const std::size_t m = pairs.size();
+  scratch.fx.resize(m);
+  scratch.fy.resize(m);
+  scratch.energy.resize(m);
+  scratch.virial.resize(m);
+  scratch.overlap.resize(m);
+  pair_constants(p, list, damping, scratch);
+  const double* pc = Damping::damped ? scratch.pair_constant.data() : nullptr;
+  const std::size_t chunks = (m + reduction_chunk - 1) / reduction_chunk;
+  on_threads(std::min(threads_for(m), chunks), [&](std::size_t t, std::size_t threads) {
+    const IndexRange mine = part_of(chunks, t, threads);
+    for (std::size_t c = mine.begin; c < mine.end; ++c) {
+      const std::size_t b = c * reduction_chunk, e = std::min(m, b + reduction_chunk);
+      pair_terms(e - b, pairs.data() + b, p.pos.data(), scratch.rsum.data() + b,
+                 scratch.reff.data() + b, pc ? pc + b : nullptr, p.box, law, scratch.fx.data() + b,
+                 scratch.fy.data() + b, scratch.energy.data() + b, scratch.virial.data() + b,
+                 scratch.overlap.data() + b, v, damping);
+      on_chunk(c, b, e);
+    }
+  });
+  return chunks;
 }
 
 } // namespace detail
@@ -149,26 +261,31 @@ void pair_terms_into(const Packing& p, const NeighbourList& list, const Law& law
   scratch.virial.resize(m);
   scratch.overlap.resize(m);
   detail::pair_constants(p, list, damping, scratch);
-  detail::pair_terms(m, pairs.data(), p.pos.data(), scratch.rsum.data(), scratch.reff.data(),
-                     scratch.pair_constant.data(), p.box, law, scratch.fx.data(), scratch.fy.data(),
-                     scratch.energy.data(), scratch.virial.data(), scratch.overlap.data(), v,
-                     damping);
+  const double* pc = Damping::damped ? scratch.pair_constant.data() : nullptr;
+  // Each pair's terms are its own: any split of the pairs gives the same numbers.
+  parallel_ranges(m, [&](std::size_t b, std::size_t e) {
+    detail::pair_terms(e - b, pairs.data() + b, p.pos.data(), scratch.rsum.data() + b,
+                       scratch.reff.data() + b, pc ? pc + b : nullptr, p.box, law,
+                       scratch.fx.data() + b, scratch.fy.data() + b, scratch.energy.data() + b,
+                       scratch.virial.data() + b, scratch.overlap.data() + b, v, damping);
+  });
 }
 
-// The totals of the last first pass, summed in list order.
+// The totals of the last first pass, summed in list order in one chain (the DEM's totals,
+// asked for now and then, on one thread).
 inline ForceSummary pair_summary(const PairScratch& scratch) {
-  ForceSummary s;
-  for (std::size_t k = 0; k < scratch.fx.size(); ++k) {
-    s.energy += scratch.energy[k];
-    s.virial += scratch.virial[k];
-    s.contacts += scratch.overlap[k] >= 0.0 ? 1 : 0;
-    s.max_overlap = scratch.overlap[k] > s.max_overlap ? scratch.overlap[k] : s.max_overlap;
-  }
-  return s;
+  return pair_summary_of(scratch, 0, scratch.fx.size());
 }
 
-// The second pass without the totals: adds the pair forces of the last first pass
-// into `force` (overwritten, 2N entries) and returns how many overlaps exceed
+// The same totals as chunked_sum adds them: the minimisers' summary of every evaluation.
+inline ForceSummary chunked_pair_summary(const PairScratch& scratch) {
+  return chunked_sum(
+      scratch.fx.size(), ForceSummary{},
+      [&](std::size_t b, std::size_t e) { return pair_summary_of(scratch, b, e); }, add_summaries);
+}
+
+// The second pass without the totals, on one thread: adds the pair forces of the last first
+// pass into `force` (overwritten, 2N entries) and returns how many overlaps exceed
 // overlap_limit. Leaving the sums out removes their serial chains of dependent
 // additions, which bound a pass that also sums to about 4 cycles per pair.
 inline std::size_t scatter_pair_forces(const NeighbourList& list, const PairScratch& scratch,
@@ -191,10 +308,39 @@ inline std::size_t scatter_pair_forces(const NeighbourList& list, const PairScra
   return beyond;
 }
 
+// Both passes without the totals (the DEM's step): the pair forces into `force` and how many
+// overlaps exceed overlap_limit. On threads the overlaps are counted chunk by chunk in the
+// first pass and the forces scattered by disks' owners; on one thread, scatter_pair_forces.
+template <class Law, class Damping>
+std::size_t pair_forces_counting_overlaps(const Packing& p, const NeighbourList& list,
+                                          const Law& law, std::vector<double>& force,
+                                          PairScratch& scratch, const double* v,
+                                          const Damping& damping, double overlap_limit) {
+  if (!detail::threaded_second_pass(list.pairs().size())) {
+    pair_terms_into(p, list, law, scratch, v, damping);
+    return scatter_pair_forces(list, scratch, force, overlap_limit);
+  }
+  scratch.chunk_beyond.resize((list.pairs().size() + reduction_chunk - 1) / reduction_chunk);
+  detail::pair_terms_in_chunks(p, list, law, scratch, v, damping,
+                               [&](std::size_t c, std::size_t b, std::size_t e) {
+                                 std::size_t beyond = 0;
+                                 for (std::size_t k = b; k < e; ++k)
+                                   beyond += scratch.overlap[k] > overlap_limit ? 1 : 0;
+                                 scratch.chunk_beyond[c] = beyond;
+                               });
+  force.resize(2 * p.size());
+  detail::threaded_scatter(list, scratch, force);
+  std::size_t beyond = 0;
+  for (std::size_t b : scratch.chunk_beyond)
+    beyond += b;
+  return beyond;
+}
+
 // Pair forces of every pair of the list, in two passes. The first computes each
 // pair's force, energy and virial without branches or shared writes, so the
 // compiler turns it into SIMD code (8 pairs at a time with AVX-512); the second
-// adds them up in list order, as a pair-by-pair loop would. Non-touching pairs are
+// adds them up in list order, as a pair-by-pair loop would (on threads, each its own disks'
+// forces in that order), the totals in chunks of reduction_chunk pairs. Non-touching pairs are
 // evaluated at zero overlap, where every law (and every dashpot) gives exactly
 // zero. The contacts are for_each_contact's (d^2 < (r_i + r_j)^2) and the sums
 // run in the list's order. Energy and virial are the elastic part's only; with a
@@ -203,10 +349,24 @@ template <class Law, class Damping = Undamped>
 ForceSummary pair_forces_into(const Packing& p, const NeighbourList& list, const Law& law,
                               std::vector<double>& force, PairScratch& scratch,
                               const double* v = nullptr, const Damping& damping = {}) {
-  force.assign(2 * p.size(), 0.0);
-  pair_terms_into(p, list, law, scratch, v, damping);
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
+  if (detail::threaded_second_pass(m)) {
+    // The chunks' totals as chunked_pair_summary sums them, each read while still in cache.
+    scratch.chunk_totals.resize((m + reduction_chunk - 1) / reduction_chunk);
+    detail::pair_terms_in_chunks(p, list, law, scratch, v, damping,
+                                 [&](std::size_t c, std::size_t b, std::size_t e) {
+                                   scratch.chunk_totals[c] = pair_summary_of(scratch, b, e);
+                                 });
+    force.resize(2 * p.size());
+    detail::threaded_scatter(list, scratch, force);
+    ForceSummary s;
+    for (const ForceSummary& c : scratch.chunk_totals)
+      s = add_summaries(s, c);
+    return s;
+  }
+  pair_terms_into(p, list, law, scratch, v, damping);
+  force.assign(2 * p.size(), 0.0);
   const double* fx = scratch.fx.data();
   const double* fy = scratch.fy.data();
   const double* en = scratch.energy.data();
@@ -214,16 +374,22 @@ ForceSummary pair_forces_into(const Packing& p, const NeighbourList& list, const
   const double* ov = scratch.overlap.data();
   ForceSummary s;
   double* f = force.data();
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t i = pairs[k].i, j = pairs[k].j;
-    f[2 * i] += fx[k];
-    f[2 * i + 1] += fy[k];
-    f[2 * j] -= fx[k];
-    f[2 * j + 1] -= fy[k];
-    s.energy += en[k];
-    s.virial += vi[k];
-    s.contacts += ov[k] >= 0.0 ? 1 : 0;
-    s.max_overlap = ov[k] > s.max_overlap ? ov[k] : s.max_overlap;
+  // One thread: the scatter and the chunks' totals in one sweep (chunked_pair_summary's sums).
+  for (std::size_t begin = 0; begin < m; begin += reduction_chunk) {
+    const std::size_t end = std::min(m, begin + reduction_chunk);
+    ForceSummary c;
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t i = pairs[k].i, j = pairs[k].j;
+      f[2 * i] += fx[k];
+      f[2 * i + 1] += fy[k];
+      f[2 * j] -= fx[k];
+      f[2 * j + 1] -= fy[k];
+      c.energy += en[k];
+      c.virial += vi[k];
+      c.contacts += ov[k] >= 0.0 ? 1 : 0;
+      c.max_overlap = ov[k] > c.max_overlap ? ov[k] : c.max_overlap;
+    }
+    s = add_summaries(s, c);
   }
   return s;
 }

@@ -1,6 +1,7 @@
 #include "packing/neighbour_list.hpp"
 
 #include "packing/error.hpp"
+#include "packing/loop_threads.hpp"
 #include "packing/magnitude_key.hpp"
 
 #include <algorithm>
@@ -45,12 +46,16 @@ double largest_squared_move(const Packing& p, const std::vector<double>& reduced
   const std::size_t n = p.size();
   const double* x = p.pos.data();
   const double* x0 = reduced_ref.data();
-  std::int32_t largest = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
-    const double dv = minimum_image(x[2 * i + 1] * inv_box - x0[2 * i + 1], 1.0, 1.0);
-    largest = std::max(largest, magnitude_key(du * du + dv * dv));
-  }
+  const std::int32_t largest =
+      parallel_max(n, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
+        std::int32_t part = 0;
+        for (std::size_t i = begin; i < end; ++i) {
+          const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
+          const double dv = minimum_image(x[2 * i + 1] * inv_box - x0[2 * i + 1], 1.0, 1.0);
+          part = std::max(part, magnitude_key(du * du + dv * dv));
+        }
+        return part;
+      });
   return above_magnitude_key(largest);
 }
 
@@ -132,89 +137,111 @@ void NeighbourList::build(const Packing& p) {
       cell_members_[member_base + fill[cell_of_[i]]++] = i;
   }
 
-  // Each candidate is written and kept only if in range: whether it is, is a coin
-  // flip a branch would mispredict about every other time. `room` makes sure a
-  // disk's candidates fit before its cells are swept.
-  std::size_t found = 0;
-  auto room = [&](std::size_t candidates) {
-    if (found_.size() < found + candidates)
-      found_.resize(2 * (found + candidates));
-  };
-  // Within one group each pair is met from both ends: it is kept from its lower label.
-  auto consider = [&](std::uint32_t i, std::uint32_t j, bool same) {
-    double dx = minimum_image(p.pos[2 * i] - p.pos[2 * j], box, inv_box);
-    double dy = minimum_image(p.pos[2 * i + 1] - p.pos[2 * j + 1], box, inv_box);
-    const double range = p.radius[i] + p.radius[j] + skin_;
-    found_[found] = {i, j};
-    found += dx * dx + dy * dy < range * range && (!same || j > i) ? 1 : 0;
-  };
+  // The searching disks of each group are split into parts, one per thread, each with its
+  // own candidates: a disk searches in one part only, so the parts' pairs are disjoint in i.
+  const std::size_t parts = threads_for(n);
+  if (found_by_part_.size() < parts)
+    found_by_part_.resize(parts);
+  found_count_.assign(parts, 0);
+  on_threads(parts, [&](std::size_t part, std::size_t n_parts) {
+    std::vector<PairIndex>& found_pairs = found_by_part_[part];
+    // Each candidate is written and kept only if in range: whether it is, is a coin
+    // flip a branch would mispredict about every other time. `room` makes sure a
+    // disk's candidates fit before its cells are swept.
+    std::size_t found = 0;
+    auto room = [&](std::size_t candidates) {
+      if (found_pairs.size() < found + candidates)
+        found_pairs.resize(2 * (found + candidates));
+    };
+    // Within one group each pair is met from both ends: it is kept from its lower label.
+    auto consider = [&](std::uint32_t i, std::uint32_t j, bool same) {
+      double dx = minimum_image(p.pos[2 * i] - p.pos[2 * j], box, inv_box);
+      double dy = minimum_image(p.pos[2 * i + 1] - p.pos[2 * j + 1], box, inv_box);
+      const double range = p.radius[i] + p.radius[j] + skin_;
+      found_pairs[found] = {i, j};
+      found += dx * dx + dy * dy < range * range && (!same || j > i) ? 1 : 0;
+    };
 
-  for (std::size_t b = 0; b < groups.size(); ++b) {
-    for (std::size_t a = 0; a < groups.size(); ++a) {
-      const auto& ga = groups[a];
-      const auto& gb = groups[b];
-      // Each unordered pair of groups is handled once, from the smaller disks.
-      const bool searches = ga.radius > gb.radius || (ga.radius == gb.radius && a <= b);
-      if (!searches || ga.members.empty() || gb.members.empty())
-        continue;
-      const bool same = a == b;
-      const std::uint32_t member_base =
-          a == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
-      for (std::uint32_t i : gb.members) {
-        if (ga.cells == 0) {
-          room(ga.members.size());
-          for (std::uint32_t j : ga.members)
-            consider(i, j, same);
+    for (std::size_t b = 0; b < groups.size(); ++b) {
+      for (std::size_t a = 0; a < groups.size(); ++a) {
+        const auto& ga = groups[a];
+        const auto& gb = groups[b];
+        // Each unordered pair of groups is handled once, from the smaller disks.
+        const bool searches = ga.radius > gb.radius || (ga.radius == gb.radius && a <= b);
+        if (!searches || ga.members.empty() || gb.members.empty())
           continue;
-        }
-        const double per_cell = ga.cells * inv_box;
-        const int cx = std::min(static_cast<int>(wrapped_[2 * i] * per_cell), ga.cells - 1);
-        const int cy = std::min(static_cast<int>(wrapped_[2 * i + 1] * per_cell), ga.cells - 1);
-        // The three cells of a row are adjacent in cell_members_ unless the row wraps:
-        // one stretch a row (two at the edge), not nine short loops whose exits a
-        // branch predictor misses.
-        std::array<std::pair<std::uint32_t, std::uint32_t>, 6> stretch;
-        std::size_t stretches = 0, candidates = 0;
-        auto add = [&](int y, int x_from, int x_to) {
-          const std::size_t row = grid_offset[a] + static_cast<std::size_t>(y * ga.cells);
-          stretch[stretches++] = {cell_start_[row + static_cast<std::size_t>(x_from)],
-                                  cell_start_[row + static_cast<std::size_t>(x_to) + 1]};
-          candidates += stretch[stretches - 1].second - stretch[stretches - 1].first;
-        };
-        for (int oy = -1; oy <= 1; ++oy) {
-          const int y = (cy + oy + ga.cells) % ga.cells;
-          if (cx == 0) {
-            add(y, 0, 1);
-            add(y, ga.cells - 1, ga.cells - 1);
-          } else if (cx == ga.cells - 1) {
-            add(y, cx - 1, cx);
-            add(y, 0, 0);
-          } else {
-            add(y, cx - 1, cx + 1);
+        const bool same = a == b;
+        const std::uint32_t member_base =
+            a == 0 ? 0 : static_cast<std::uint32_t>(groups[0].members.size());
+        const IndexRange mine = part_of(gb.members.size(), part, n_parts);
+        for (std::size_t q = mine.begin; q < mine.end; ++q) {
+          const std::uint32_t i = gb.members[q];
+          if (ga.cells == 0) {
+            room(ga.members.size());
+            for (std::uint32_t j : ga.members)
+              consider(i, j, same);
+            continue;
           }
+          const double per_cell = ga.cells * inv_box;
+          const int cx = std::min(static_cast<int>(wrapped_[2 * i] * per_cell), ga.cells - 1);
+          const int cy = std::min(static_cast<int>(wrapped_[2 * i + 1] * per_cell), ga.cells - 1);
+          // The three cells of a row are adjacent in cell_members_ unless the row wraps:
+          // one stretch a row (two at the edge), not nine short loops whose exits a
+          // branch predictor misses.
+          std::array<std::pair<std::uint32_t, std::uint32_t>, 6> stretch;
+          std::size_t stretches = 0, candidates = 0;
+          auto add = [&](int y, int x_from, int x_to) {
+            const std::size_t row = grid_offset[a] + static_cast<std::size_t>(y * ga.cells);
+            stretch[stretches++] = {cell_start_[row + static_cast<std::size_t>(x_from)],
+                                    cell_start_[row + static_cast<std::size_t>(x_to) + 1]};
+            candidates += stretch[stretches - 1].second - stretch[stretches - 1].first;
+          };
+          for (int oy = -1; oy <= 1; ++oy) {
+            const int y = (cy + oy + ga.cells) % ga.cells;
+            if (cx == 0) {
+              add(y, 0, 1);
+              add(y, ga.cells - 1, ga.cells - 1);
+            } else if (cx == ga.cells - 1) {
+              add(y, cx - 1, cx);
+              add(y, 0, 0);
+            } else {
+              add(y, cx - 1, cx + 1);
+            }
+          }
+          room(candidates);
+          for (std::size_t r = 0; r < stretches; ++r)
+            for (std::uint32_t k = stretch[r].first; k < stretch[r].second; ++k)
+              consider(i, cell_members_[member_base + k], same);
         }
-        room(candidates);
-        for (std::size_t r = 0; r < stretches; ++r)
-          for (std::uint32_t k = stretch[r].first; k < stretch[r].second; ++k)
-            consider(i, cell_members_[member_base + k], same);
       }
     }
-  }
-  // Ordered by (i, j): a counting sort on i, then each i's few partners by j.
+    found_count_[part] = found;
+  });
+  // Ordered by (i, j): a counting sort on i, then each i's few partners by j. The order is
+  // the pairs' own, whatever the parts were; the parts' i are disjoint, so each counts and
+  // places its own.
   first_of_.assign(n + 1, 0);
-  for (std::size_t k = 0; k < found; ++k)
-    ++first_of_[found_[k].i + 1];
+  on_threads(parts, [&](std::size_t part, std::size_t) {
+    const PairIndex* found = found_by_part_[part].data();
+    for (std::size_t k = 0; k < found_count_[part]; ++k)
+      ++first_of_[found[k].i + 1];
+  });
   for (std::size_t i = 0; i < n; ++i)
     first_of_[i + 1] += first_of_[i];
-  pairs_.resize(found);
-  for (std::size_t k = 0; k < found; ++k)
-    pairs_[first_of_[found_[k].i]++] = found_[k];
-  for (std::size_t i = 0, begin = 0; i < n; begin = first_of_[i++]) {
-    // After the placement first_of_[i] is where i's partners end.
-    const auto from = pairs_.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto to = pairs_.begin() + static_cast<std::ptrdiff_t>(first_of_[i]);
-    std::sort(from, to, [](const PairIndex& l, const PairIndex& r) { return l.j < r.j; });
-  }
+  pairs_.resize(first_of_[n]);
+  on_threads(parts, [&](std::size_t part, std::size_t) {
+    const PairIndex* found = found_by_part_[part].data();
+    for (std::size_t k = 0; k < found_count_[part]; ++k)
+      pairs_[first_of_[found[k].i]++] = found[k];
+  });
+  // After the placement first_of_[i] is where i's partners end.
+  parallel_ranges(n, [&](std::size_t from_disk, std::size_t to_disk) {
+    for (std::size_t i = from_disk; i < to_disk; ++i) {
+      const auto from = pairs_.begin() + static_cast<std::ptrdiff_t>(i == 0 ? 0 : first_of_[i - 1]);
+      const auto to = pairs_.begin() + static_cast<std::ptrdiff_t>(first_of_[i]);
+      std::sort(from, to, [](const PairIndex& l, const PairIndex& r) { return l.j < r.j; });
+    }
+  });
 
   box_at_build_ = box;
   max_pair_range_ = 2.0 * r_max;
@@ -228,29 +255,63 @@ void NeighbourList::build(const Packing& p) {
 
 void NeighbourList::refresh_near(const Packing& p) {
   const std::size_t m = pairs_.size();
-  near_.resize(m);
-  near_source_.resize(m);
   const double box = p.box;
   const double inv_box = 1.0 / box;
   const double reach = near_reach();
   const double* x = p.pos.data();
   const double* r = p.radius.data();
+  // Pairs [begin, end) that are near, written from out and source on; returns how many.
   // Branch-free, as in build: whether a pair is near is a coin flip.
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t i = pairs_[k].i, j = pairs_[k].j;
-    const double dx = minimum_image(x[2 * i] - x[2 * j], box, inv_box);
-    const double dy = minimum_image(x[2 * i + 1] - x[2 * j + 1], box, inv_box);
-    const double range = r[i] + r[j] + reach;
-    near_[kept] = pairs_[k];
-    near_source_[kept] = static_cast<std::uint32_t>(k);
-    kept += dx * dx + dy * dy < range * range ? 1 : 0;
+  auto keep_near = [&](std::size_t begin, std::size_t end, PairIndex* out, std::uint32_t* source) {
+    std::size_t kept = 0;
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t i = pairs_[k].i, j = pairs_[k].j;
+      const double dx = minimum_image(x[2 * i] - x[2 * j], box, inv_box);
+      const double dy = minimum_image(x[2 * i + 1] - x[2 * j + 1], box, inv_box);
+      const double range = r[i] + r[j] + reach;
+      out[kept] = pairs_[k];
+      source[kept] = static_cast<std::uint32_t>(k);
+      kept += dx * dx + dy * dy < range * range ? 1 : 0;
+    }
+    return kept;
+  };
+  const std::size_t parts = threads_for(m);
+  if (parts <= 1) {
+    near_.resize(m);
+    near_source_.resize(m);
+    const std::size_t kept = keep_near(0, m, near_.data(), near_source_.data());
+    near_.resize(kept);
+    near_source_.resize(kept);
+  } else {
+    // Each part keeps its near pairs in its own stretch of the spare arrays, then copies
+    // them to their place (the parts' counts before it) in the pair order.
+    spare_near_.resize(m);
+    spare_source_.resize(m);
+    std::vector<std::size_t> kept(parts + 1, 0);
+    on_threads(parts, [&](std::size_t t, std::size_t n_parts) {
+      const IndexRange part = part_of(m, t, n_parts);
+      kept[t + 1] = keep_near(part.begin, part.end, spare_near_.data() + part.begin,
+                              spare_source_.data() + part.begin);
+    });
+    for (std::size_t t = 0; t < parts; ++t)
+      kept[t + 1] += kept[t];
+    near_.resize(kept[parts]);
+    near_source_.resize(kept[parts]);
+    on_threads(parts, [&](std::size_t t, std::size_t n_parts) {
+      const IndexRange part = part_of(m, t, n_parts);
+      const auto from = static_cast<std::ptrdiff_t>(part.begin);
+      const auto count = static_cast<std::ptrdiff_t>(kept[t + 1] - kept[t]);
+      std::copy(spare_near_.begin() + from, spare_near_.begin() + from + count,
+                near_.begin() + static_cast<std::ptrdiff_t>(kept[t]));
+      std::copy(spare_source_.begin() + from, spare_source_.begin() + from + count,
+                near_source_.begin() + static_cast<std::ptrdiff_t>(kept[t]));
+    });
   }
-  near_.resize(kept);
-  near_source_.resize(kept);
   reduced_at_near_.resize(2 * p.size());
-  for (std::size_t k = 0; k < 2 * p.size(); ++k)
-    reduced_at_near_[k] = x[k] * inv_box;
+  parallel_ranges(2 * p.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      reduced_at_near_[k] = x[k] * inv_box;
+  });
   box_at_near_ = box;
   moved_since_near_ = 0.0;
   ++near_refreshes_;

@@ -104,7 +104,12 @@ private:
   // Scratch kept between builds so that rebuilding allocates nothing.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, first_of_;
   std::vector<double> wrapped_;
-  std::vector<PairIndex> found_; // in the order the cells were swept
+  // Each thread's candidates, in the order its cells were swept, and how many it kept.
+  std::vector<std::vector<PairIndex>> found_by_part_;
+  std::vector<std::size_t> found_count_;
+  // Where the threads' near pairs wait before they are copied into place.
+  std::vector<PairIndex> spare_near_;
+  std::vector<std::uint32_t> spare_source_;
 };
 
 // Every pair closer than r_i + r_j + skin by the O(N^2) sweep: the reference the
