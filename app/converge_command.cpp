@@ -7,6 +7,7 @@
 #include "app/run_command.hpp"
 #include "app/study_arguments.hpp"
 #include "app/study_driver.hpp"
+#include "app/threads_option.hpp"
 #include "app/unknown_option.hpp"
 #include "compare/convergence.hpp"
 #include "compare/convergence_file.hpp"
@@ -362,8 +363,10 @@ ConvergeCommand::ConvergeCommand(CLI::App& parent) {
                        "for conv.h5)");
   command_
       ->add_option("--jobs", jobs_,
-                   "runs at a time, 1 to 1024 (default: the CPUs this process may use)")
+                   "runs at a time, 1 to 1024 (default: the CPUs this process may use, divided "
+                   "by --threads)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  add_threads_option(*command_, threads_, "each run");
   add_force_flag(*command_, force_);
   command_->add_flag("--resume", resume_,
                      "reuse the finished runs in OUTPUT.parts/ (and replace OUTPUT): "
@@ -392,8 +395,12 @@ int ConvergeCommand::execute() const {
   const std::vector<std::string> dampings = parse_dampings(damping_);
   if (!(tolerance_ > 0.0) || !std::isfinite(tolerance_))
     bad(fmt::format("--tolerance = {} must be a positive number", tolerance_));
+  const std::size_t jobs = jobs_with_threads(jobs_, threads_);
   const PassThrough pass = split_run_options(command_->remaining());
-  const ConvergeTasks batch = converge_tasks(pass, seeds, rates, dampings);
+  ConvergeTasks batch = converge_tasks(pass, seeds, rates, dampings);
+  // Not in a task's arguments: the part names (their hash) and the study stay the same for any T.
+  for (BatchTask& t : batch.tasks)
+    t.spec.threads = threads_;
 
   const std::vector<std::string> inputs = option_values(pass.common, "--init");
   if (resume_ && is_convergence_file(output_))
@@ -403,7 +410,7 @@ int ConvergeCommand::execute() const {
   const StudyDriver driver({output_, OutputKind::Convergence, inputs, force_, resume_, report_,
                             convergence_report_marker});
   const fs::path& folder = driver.report_folder();
-  const BatchOutcome outcome = driver.run(batch.tasks, jobs_, "converge", quiet_);
+  const BatchOutcome outcome = driver.run(batch.tasks, jobs, "converge", quiet_);
 
   const std::vector<ConvergenceRun> runs = convergence_runs(batch, outcome);
   const ConvergenceStudy study =

@@ -27,7 +27,8 @@ private:
   std::string rates_ = "1e-3,3e-4,1e-4";
   std::string damping_ = "paper,overdamped";
   std::string output_, report_, format_ = "png";
-  std::size_t jobs_ = 0;
+  std::size_t jobs_ = 0;    // 0: not given
+  std::size_t threads_ = 1; // inside each run (RunSpec::threads)
   double tolerance_ = 1e-3;
   bool resume_ = false, json_ = false, quiet_ = false, force_ = false;
 };

@@ -5,6 +5,7 @@
 #include "app/plain_numbers.hpp"
 #include "app/progress_printer.hpp"
 #include "app/summary.hpp"
+#include "app/threads_option.hpp"
 #include "app/unknown_option.hpp"
 #include "backends/backend_registry.hpp"
 #include "io/atomic_file.hpp"
@@ -316,6 +317,13 @@ RunSpec RunOptions::spec() const {
 }
 
 RunSpec run_spec_from_arguments(const std::vector<std::string>& arguments) {
+  // The threads of a run are not what it computes: a grid's [options] (hashed into the grid's
+  // identity) or a study's run options (hashed into its part names) may not carry them.
+  for (const std::string& a : arguments)
+    if (a == "--threads" || a.rfind("--threads=", 0) == 0)
+      throw InputError("--threads is not a run option here: it sets how each run is executed, "
+                       "not what it computes, so it stays out of grid files and run options; "
+                       "pass --threads to bijam sweep, converge or scaling instead");
   CLI::App parser("bijam run options", "bijam run");
   RunOptions options(parser);
   require_plain_numbers(parser);
@@ -341,6 +349,9 @@ RunCommand::RunCommand(CLI::App& parent) {
       "run", "Locate the jamming transitions of one packing (fire: quasi-static compress and "
              "minimise; dem: the paper's four-stage dynamic protocol).");
   options_ = std::make_unique<RunOptions>(*command_);
+  // How the run is executed, not what it computes: not a RunOptions option, so a grid's
+  // [options] and a study's pass-through options cannot give it (run_spec_from_arguments).
+  add_threads_option(*command_, threads_, "this one run")->group("Execution");
   const char* output_group = "Output";
   output_opt_ =
       command_
@@ -359,6 +370,8 @@ RunCommand::RunCommand(CLI::App& parent) {
 
 int RunCommand::execute() const {
   RunSpec spec = options_->spec();
+  check_run_threads(threads_);
+  spec.threads = threads_;
   if (!quiet_ && !options_->init_note().empty())
     std::cerr << options_->init_note() << std::endl;
   if (output_opt_->count() > 0)
@@ -373,7 +386,7 @@ int RunCommand::execute() const {
   release_output();
 
   if (json_)
-    std::cout << json_summary(result, output_) << std::endl;
+    std::cout << json_summary(result, output_, {{"threads", threads_}}) << std::endl;
   else
     std::cout << human_summary(result, output_) << std::flush;
   return result.converged ? 0 : 3;

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -74,6 +75,7 @@ private:
   std::unique_ptr<RunOptions> options_;
   CLI::Option* output_opt_ = nullptr;
   std::string output_;
+  std::size_t threads_ = 1; // RunSpec::threads: how the run is executed, not what it computes
   bool json_ = false;
   bool quiet_ = false;
   bool force_ = false;

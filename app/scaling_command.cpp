@@ -4,6 +4,7 @@
 #include "app/run_command.hpp"
 #include "app/study_arguments.hpp"
 #include "app/study_driver.hpp"
+#include "app/threads_option.hpp"
 #include "figures/render.hpp"
 #include "figures/report_folder.hpp"
 #include "fire/fire_backend.hpp"
@@ -294,8 +295,10 @@ ScalingCommand::ScalingCommand(CLI::App& parent) {
                        "the report folder (default: OUTPUT without its extension)");
   command_
       ->add_option("--jobs", jobs_,
-                   "runs at a time, 1 to 1024 (default: the CPUs this process may use)")
+                   "runs at a time, 1 to 1024 (default: the CPUs this process may use, divided "
+                   "by --threads)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  add_threads_option(*command_, threads_, "each run");
   add_force_flag(*command_, force_);
   command_->add_flag("--resume", resume_,
                      "reuse the finished runs in OUTPUT.parts/ (and replace OUTPUT): run only "
@@ -323,9 +326,13 @@ int ScalingCommand::execute() const {
     bad(fmt::format("--nu = {} must lie in (0, 10]", nu_));
   if (!(z_fit_min_ >= 1e-8 && z_fit_min_ <= 1e-2))
     bad(fmt::format("--z-fit-min = {} must lie in [1e-8, 1e-2]", z_fit_min_));
+  const std::size_t jobs = jobs_with_threads(jobs_, threads_);
   const std::vector<std::string> extras = command_->remaining();
   refuse_owned(extras);
-  const ScalingTasks batch = scaling_tasks(extras, sizes, seeds, protocols, above_points_);
+  ScalingTasks batch = scaling_tasks(extras, sizes, seeds, protocols, above_points_);
+  // Not in a task's arguments: the part names (their hash) and the study stay the same for any T.
+  for (BatchTask& t : batch.tasks)
+    t.spec.threads = threads_;
 
   const std::vector<std::string> inputs = option_values(extras, "--init");
   if (resume_ && is_scaling_file(output_))
@@ -335,7 +342,7 @@ int ScalingCommand::execute() const {
   const StudyDriver driver(
       {output_, OutputKind::Scaling, inputs, force_, resume_, report_, scaling_report_marker});
   const fs::path& folder = driver.report_folder();
-  const BatchOutcome outcome = driver.run(batch.tasks, jobs_, "scaling", quiet_);
+  const BatchOutcome outcome = driver.run(batch.tasks, jobs, "scaling", quiet_);
 
   const std::vector<ScalingRun> runs = scaling_runs(batch, outcome);
   const ScalingStudy study = scaling_study(

@@ -32,7 +32,8 @@ private:
   std::size_t exponent_min_n_ = 1000;
   double z_fit_min_ = 1e-4;
   std::string output_, report_, format_ = "png";
-  std::size_t jobs_ = 0;
+  std::size_t jobs_ = 0;    // 0: not given
+  std::size_t threads_ = 1; // inside each run (RunSpec::threads)
   bool force_ = false;
   bool resume_ = false, json_ = false, quiet_ = false;
 };

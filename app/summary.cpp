@@ -116,10 +116,13 @@ void add_summary_values(nlohmann::ordered_json& j, const Summary& summary) {
   }
 }
 
-std::string json_summary(const RunResult& r, const std::string& output) {
+std::string json_summary(const RunResult& r, const std::string& output,
+                         const nlohmann::ordered_json& extra) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   add_summary_values(j, run_summary(r));
   j["output"] = output.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(output);
+  for (const auto& [key, value] : extra.items())
+    j[key] = value;
   // A warning quoting a path need not be UTF-8; replace rather than fail the run.
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }

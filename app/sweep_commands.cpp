@@ -6,6 +6,7 @@
 #include "app/progress_printer.hpp"
 #include "app/run_command.hpp"
 #include "app/study_driver.hpp"
+#include "app/threads_option.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
 #include "sweeps/merge.hpp"
@@ -87,8 +88,10 @@ SweepCommand::SweepCommand(CLI::App& parent) {
   command_->add_option("-o,--output", output_, "the sweep's HDF5 file")->required();
   command_
       ->add_option("--jobs", jobs_,
-                   "packings run at a time, 1 to 1024 (default: the CPUs this process may use)")
+                   "packings run at a time, 1 to 1024 (default: the CPUs this process may use, "
+                   "divided by --threads)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  add_threads_option(*command_, threads_, "each packing");
   command_->add_flag("--resume", resume_,
                      "continue the sweep already in OUTPUT: run exactly the packings it lacks");
   shard_opt_ = command_->add_option(
@@ -106,10 +109,12 @@ SweepCommand::SweepCommand(CLI::App& parent) {
 }
 
 int SweepCommand::execute() const {
+  const std::size_t jobs = jobs_with_threads(jobs_, threads_);
   const Grid grid = load_grid(grid_);
   SweepOptions opt;
   opt.output = output_;
-  opt.jobs = jobs_ > 0 ? jobs_ : usable_cpus();
+  opt.jobs = jobs;
+  opt.threads = threads_;
   opt.resume = resume_;
   opt.replace = force_;
   if (shard_opt_->count() > 0)

@@ -11,7 +11,7 @@
 
 namespace bijam::app {
 
-// `bijam sweep GRID -o OUT [--jobs J] [--resume] [--shard K/N] [--no-traces]`
+// `bijam sweep GRID -o OUT [--jobs J] [--threads T] [--resume] [--shard K/N] [--no-traces]`
 class SweepCommand : public Command {
 public:
   explicit SweepCommand(CLI::App& parent);
@@ -22,7 +22,8 @@ private:
   CLI::App* command_;
   std::string grid_, output_, shard_;
   CLI::Option* shard_opt_ = nullptr;
-  std::size_t jobs_ = 0;
+  std::size_t jobs_ = 0;    // 0: not given
+  std::size_t threads_ = 1; // inside each packing (RunSpec::threads)
   bool resume_ = false, no_traces_ = false, quiet_ = false, force_ = false, json_ = false;
 };
 

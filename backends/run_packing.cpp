@@ -1,5 +1,7 @@
 #include "backends/run_packing.hpp"
 
+#include "packing/loop_threads.hpp"
+
 #include <utility>
 
 namespace bijam {
@@ -21,11 +23,15 @@ RunSpec make_run_spec(RunRequest request, DemSettings settings) {
 }
 
 RunResult run_packing(RunRequest request, FireSettings settings) {
-  return execute(make_run_spec(std::move(request), std::move(settings)));
+  RunSpec spec = make_run_spec(std::move(request), std::move(settings));
+  spec.threads = loop_threads(); // a LoopThreads scope of the caller's carries on into the run
+  return execute(spec);
 }
 
 RunResult run_packing(RunRequest request, DemSettings settings) {
-  return execute(make_run_spec(std::move(request), std::move(settings)));
+  RunSpec spec = make_run_spec(std::move(request), std::move(settings));
+  spec.threads = loop_threads();
+  return execute(spec);
 }
 
 } // namespace bijam

@@ -38,7 +38,9 @@ namespace bijam {
 RunSpec make_run_spec(RunRequest request, FireSettings settings = {});
 RunSpec make_run_spec(RunRequest request, DemSettings settings);
 
-// One packing: execute(make_run_spec(request, settings)).
+// One packing: execute(make_run_spec(request, settings)), on the calling thread's
+// loop_threads() threads (packing/loop_threads.hpp: 1 unless a LoopThreads scope says otherwise;
+// the results are the same bits for any count).
 RunResult run_packing(RunRequest request, FireSettings settings = {});
 RunResult run_packing(RunRequest request, DemSettings settings);
 

@@ -5,6 +5,7 @@
 #include "backends/backend.hpp"
 
 #include <any>
+#include <cstddef>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,9 @@ struct RunSpec {
   std::string backend = "fire";
   RunRequest request;
   BackendSettings settings; // empty: the backend's defaults
+  // Threads inside the run (packing/loop_threads.hpp), 1 to max_loop_threads; the results do not
+  // depend on it, so it is recorded nowhere a run's identity is.
+  std::size_t threads = 1;
 
   // The settings as the type the caller knows the backend to take.
   template <class S> const S& settings_of() const {
@@ -27,7 +31,8 @@ struct RunSpec {
   }
 };
 
-// Runs the spec through its backend's registry entry (find_backend).
+// Runs the spec through its backend's registry entry (find_backend), its loops split over
+// spec.threads threads (a LoopThreads scope on the calling thread; InputError outside [1, 64]).
 RunResult execute(const RunSpec& spec);
 
 // Turns `bijam run` arguments into a RunSpec, validating them (throws InputError).

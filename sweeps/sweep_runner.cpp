@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
+#include <utility>
 
 namespace bijam {
 
@@ -57,7 +58,9 @@ SweepTasks select_tasks(const Grid& grid, const SweepOptions& options,
   // Every task's options are checked before anything is written.
   for (const Task& t : s.tasks) {
     try {
-      s.specs.emplace(t.index, parse(t.run_arguments(grid)));
+      RunSpec spec = parse(t.run_arguments(grid));
+      spec.threads = options.threads;
+      s.specs.emplace(t.index, std::move(spec));
     } catch (const InputError& e) {
       throw InputError(fmt::format("grid task {} (delta = {}, {} = {}, seed {}): {}", t.index,
                                    t.delta, grid.composition_key, t.composition, t.seed, e.what()));

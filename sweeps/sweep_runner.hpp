@@ -14,6 +14,9 @@ namespace bijam {
 struct SweepOptions {
   std::string output;
   std::size_t jobs = 1;
+  // Threads inside each packing (RunSpec::threads). The results do not depend on it, so it is
+  // no part of the grid's hash, a task's key or its part file: a resume may change it.
+  std::size_t threads = 1;
   bool resume = false;
   // Without resume: an existing output is replaced by a fresh sweep (--force), not refused.
   bool replace = false;

@@ -193,6 +193,7 @@ TEST_CASE("--help states the options, their defaults and the exit statuses", "[c
                              "--relax-ke",
                              "--sample-dphi",
                              "--decompression-ratio",
+                             "--threads UINT=1",
                              "-o,--output",
                              "--json",
                              "--quiet",

@@ -93,6 +93,10 @@ TEST_CASE("numbers are decimal, finite and in range, never clamped or read as 0"
   refused("sweep grid.toml -o o.h5 --jobs 0x2", dir, "0x2");
   refused("converge --delta 0.5 --xs 0.3 -o c.h5 --jobs 0x2", dir, "0x2");
   refused("scaling --delta 0.5 --xs 0.3 -o s.h5 --jobs 0x2", dir, "0x2");
+  refused("run " + quick + " --threads 0x2", dir, "0x2");
+  refused("sweep grid.toml -o o.h5 --threads 0x2", dir, "0x2");
+  refused("converge --delta 0.5 --xs 0.3 -o c.h5 --threads 0x2", dir, "0x2");
+  refused("scaling --delta 0.5 --xs 0.3 -o s.h5 --threads 0x2", dir, "0x2");
   refused("diagram sweep.h5 -o rep --resolution 0x40", dir, "0x40");
 }
 
