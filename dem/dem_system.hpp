@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -119,7 +120,11 @@ public:
 private:
   template <class Law, class Box, class After>
   std::size_t advance_with(const Law& law, std::size_t max_steps, const Box& box, After& after);
-  template <class Law> void compute_forces(const Law& law, const double* v, double strain_rate);
+  // after_disks(first, last): what follows the forces of disks [first, last), on the thread
+  // that computed them (pair_forces_counting_overlaps).
+  template <class Law, class AfterDisks = NothingAfter>
+  void compute_forces(const Law& law, const double* v, double strain_rate,
+                      AfterDisks&& after_disks = {});
   void check(double phi) const;
 
   Packing packing_;
@@ -144,11 +149,13 @@ private:
 
 // The elastic part is the minimisers' kernel and law (so the force is minus the
 // gradient of the energy they descend), the dashpot a policy of the same loop.
-template <class Law>
-void DemSystem::compute_forces(const Law& law, const double* v, double strain_rate) {
+template <class Law, class AfterDisks>
+void DemSystem::compute_forces(const Law& law, const double* v, double strain_rate,
+                               AfterDisks&& after_disks) {
   const double limit = guard_ > 0.0 ? guard_ * d_min_ : std::numeric_limits<double>::infinity();
-  beyond_guard_ = pair_forces_counting_overlaps(packing_, list_, law, force_, scratch_, v,
-                                                Dashpot{strain_rate, psi_, dt_}, limit);
+  beyond_guard_ =
+      pair_forces_counting_overlaps(packing_, list_, law, force_, scratch_, v,
+                                    Dashpot{strain_rate, psi_, dt_}, limit, after_disks);
 }
 
 template <class Law, class Box, class After>
@@ -189,18 +196,17 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     const double moved = std::sqrt(2.0) * dt * above_magnitude_key(fastest) / packing_.box;
     packing_.box = l_new;
     list_.update(packing_, moved);
-    compute_forces(law, vp, box.strain_rate(t_new));
-    // Counting, not testing, keeps the loop free of exits (and SIMD); v * 0 is
-    // not 0 exactly when v is NaN or infinite.
-    const std::size_t not_finite =
-        parallel_max(n2, std::size_t{0}, [&](std::size_t begin, std::size_t end) {
-          std::size_t part = 0;
-          for (std::size_t q = begin; q < end; ++q) {
-            v[q] = c * (v[q] + h * f[q] * im[q]);
-            part += v[q] * 0.0 == 0.0 ? 0 : 1;
-          }
-          return part;
-        });
+    // The second kick follows each thread's forces on that thread. Counting, not testing,
+    // keeps the loop free of exits (and SIMD); v * 0 is not 0 exactly when v is NaN or infinite.
+    std::atomic<std::size_t> not_finite{0};
+    compute_forces(law, vp, box.strain_rate(t_new), [&](std::size_t first, std::size_t last) {
+      std::size_t part = 0;
+      for (std::size_t q = 2 * first; q < 2 * last; ++q) {
+        v[q] = c * (v[q] + h * f[q] * im[q]);
+        part += v[q] * 0.0 == 0.0 ? 0 : 1;
+      }
+      not_finite.fetch_add(part, std::memory_order_relaxed);
+    });
     t_ = t_new;
     ++steps_;
     if (not_finite > 0 || beyond_guard_ > 0)

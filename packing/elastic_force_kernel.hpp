@@ -47,7 +47,7 @@ struct PairScratch {
   ThreadedScatterPlan scatter_plan;
   // Per chunk of reduction_chunk pairs, on threads: its totals, or its overlaps beyond a limit.
   std::vector<ForceSummary> chunk_totals;
-  std::vector<std::size_t> chunk_beyond;
+  std::vector<std::size_t> chunk_beyond; // per part
 };
 
 // The totals of pairs [begin, end) of the last first pass, in one chain in pair order; and
@@ -199,30 +199,19 @@ inline void scatter_part(const NeighbourList& list, const PairScratch& scratch, 
     crossing_from(s);
 }
 
-// The second pass on loop_threads() threads: force (2N entries, overwritten) from the last
-// first pass, each thread its own disks (no shared writes).
-inline void threaded_scatter(const NeighbourList& list, PairScratch& scratch,
-                             std::vector<double>& force) {
-  const std::size_t disks = force.size() / 2;
-  const std::size_t parts = threads_for(list.pairs().size());
-  plan_threaded_scatter(disks, parts, list, scratch.scatter_plan);
-  on_threads(parts,
-             [&](std::size_t t, std::size_t) { scatter_part(list, scratch, force.data(), t); });
-}
-
-// Whether the second pass is worth threads: one thread scatters, which reads each pair once.
-inline bool threaded_second_pass(std::size_t pairs) {
+// Whether the passes are worth threads.
+inline bool threaded_passes(std::size_t pairs) {
   return threads_for(pairs) > 1;
 }
 
-// The first pass on loop_threads() threads, in chunks of reduction_chunk pairs, each thread a
-// run of whole chunks; on_chunk(c, begin, end) follows each chunk's terms on the same thread,
-// while they are still in its cache (sums read there cost no second sweep through memory).
-// Returns the number of chunks.
-template <class Law, class Damping, class OnChunk>
-std::size_t pair_terms_in_chunks(const Packing& p, const NeighbourList& list, const Law& law,
-                                 PairScratch& scratch, const double* v, const Damping& damping,
-                                 OnChunk&& on_chunk) {
+// Both passes on loop_threads() threads, split by the scatter plan: part t computes the terms
+// of its own pairs (the first pass), and after every part has (the threads meet), its disks'
+// forces into `force` (2N entries, overwritten), then after_part(t, plan) on the same thread,
+// while its pairs' terms and its disks' forces are still in that thread's cache.
+template <class Law, class Damping, class AfterPart>
+void threaded_pair_forces(const Packing& p, const NeighbourList& list, const Law& law,
+                          std::vector<double>& force, PairScratch& scratch, const double* v,
+                          const Damping& damping, AfterPart&& after_part) {
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
   scratch.fx.resize(m);
@@ -231,20 +220,21 @@ std::size_t pair_terms_in_chunks(const Packing& p, const NeighbourList& list, co
   scratch.virial.resize(m);
   scratch.overlap.resize(m);
   pair_constants(p, list, damping, scratch);
+  force.resize(2 * p.size());
+  ThreadedScatterPlan& plan = scratch.scatter_plan;
+  plan_threaded_scatter(p.size(), threads_for(m), list, plan);
   const double* pc = Damping::damped ? scratch.pair_constant.data() : nullptr;
-  const std::size_t chunks = (m + reduction_chunk - 1) / reduction_chunk;
-  on_threads(std::min(threads_for(m), chunks), [&](std::size_t t, std::size_t threads) {
-    const IndexRange mine = part_of(chunks, t, threads);
-    for (std::size_t c = mine.begin; c < mine.end; ++c) {
-      const std::size_t b = c * reduction_chunk, e = std::min(m, b + reduction_chunk);
-      pair_terms(e - b, pairs.data() + b, p.pos.data(), scratch.rsum.data() + b,
-                 scratch.reff.data() + b, pc ? pc + b : nullptr, p.box, law, scratch.fx.data() + b,
-                 scratch.fy.data() + b, scratch.energy.data() + b, scratch.virial.data() + b,
-                 scratch.overlap.data() + b, v, damping);
-      on_chunk(c, b, e);
-    }
+  on_threads(plan.parts, [&](std::size_t t, std::size_t) {
+    const std::size_t b = plan.pair_begin[t], e = plan.pair_begin[t + 1];
+    pair_terms(e - b, pairs.data() + b, p.pos.data(), scratch.rsum.data() + b,
+               scratch.reff.data() + b, pc ? pc + b : nullptr, p.box, law, scratch.fx.data() + b,
+               scratch.fy.data() + b, scratch.energy.data() + b, scratch.virial.data() + b,
+               scratch.overlap.data() + b, v, damping);
   });
-  return chunks;
+  on_threads(plan.parts, [&](std::size_t t, std::size_t) {
+    scatter_part(list, scratch, force.data(), t);
+    after_part(t, plan);
+  });
 }
 
 } // namespace detail
@@ -309,30 +299,38 @@ inline std::size_t scatter_pair_forces(const NeighbourList& list, const PairScra
 }
 
 // Both passes without the totals (the DEM's step): the pair forces into `force` and how many
-// overlaps exceed overlap_limit. On threads the overlaps are counted chunk by chunk in the
-// first pass and the forces scattered by disks' owners; on one thread, scatter_pair_forces.
-template <class Law, class Damping>
+// overlaps exceed overlap_limit; then after_disks(first, last) for disks [first, last) of a
+// part whose forces are done, on the thread that did them (all N disks at once on one
+// thread): the DEM's second kick there reads forces still in cache and saves the threads a
+// meeting.
+struct NothingAfter {
+  void operator()(std::size_t, std::size_t) const {}
+};
+template <class Law, class Damping, class AfterDisks = NothingAfter>
 std::size_t pair_forces_counting_overlaps(const Packing& p, const NeighbourList& list,
                                           const Law& law, std::vector<double>& force,
                                           PairScratch& scratch, const double* v,
-                                          const Damping& damping, double overlap_limit) {
-  if (!detail::threaded_second_pass(list.pairs().size())) {
+                                          const Damping& damping, double overlap_limit,
+                                          AfterDisks&& after_disks = {}) {
+  if (!detail::threaded_passes(list.pairs().size())) {
     pair_terms_into(p, list, law, scratch, v, damping);
-    return scatter_pair_forces(list, scratch, force, overlap_limit);
+    const std::size_t beyond = scatter_pair_forces(list, scratch, force, overlap_limit);
+    after_disks(std::size_t{0}, p.size());
+    return beyond;
   }
-  scratch.chunk_beyond.resize((list.pairs().size() + reduction_chunk - 1) / reduction_chunk);
-  detail::pair_terms_in_chunks(p, list, law, scratch, v, damping,
-                               [&](std::size_t c, std::size_t b, std::size_t e) {
-                                 std::size_t beyond = 0;
-                                 for (std::size_t k = b; k < e; ++k)
-                                   beyond += scratch.overlap[k] > overlap_limit ? 1 : 0;
-                                 scratch.chunk_beyond[c] = beyond;
-                               });
-  force.resize(2 * p.size());
-  detail::threaded_scatter(list, scratch, force);
+  scratch.chunk_beyond.resize(max_loop_threads);
+  detail::threaded_pair_forces(
+      p, list, law, force, scratch, v, damping,
+      [&](std::size_t t, const ThreadedScatterPlan& plan) {
+        std::size_t beyond = 0;
+        for (std::size_t k = plan.pair_begin[t]; k < plan.pair_begin[t + 1]; ++k)
+          beyond += scratch.overlap[k] > overlap_limit ? 1 : 0;
+        scratch.chunk_beyond[t] = beyond; // a count: the same for any split
+        after_disks(plan.disk_begin[t], plan.disk_begin[t + 1]);
+      });
   std::size_t beyond = 0;
-  for (std::size_t b : scratch.chunk_beyond)
-    beyond += b;
+  for (std::size_t t = 0; t < scratch.scatter_plan.parts; ++t)
+    beyond += scratch.chunk_beyond[t];
   return beyond;
 }
 
@@ -351,15 +349,20 @@ ForceSummary pair_forces_into(const Packing& p, const NeighbourList& list, const
                               const double* v = nullptr, const Damping& damping = {}) {
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
-  if (detail::threaded_second_pass(m)) {
-    // The chunks' totals as chunked_pair_summary sums them, each read while still in cache.
-    scratch.chunk_totals.resize((m + reduction_chunk - 1) / reduction_chunk);
-    detail::pair_terms_in_chunks(p, list, law, scratch, v, damping,
-                                 [&](std::size_t c, std::size_t b, std::size_t e) {
-                                   scratch.chunk_totals[c] = pair_summary_of(scratch, b, e);
-                                 });
-    force.resize(2 * p.size());
-    detail::threaded_scatter(list, scratch, force);
+  if (detail::threaded_passes(m)) {
+    // Each chunk's totals on the part its first pair belongs to, as chunked_pair_summary sums
+    // them (a chunk may reach into the next part's pairs, whose terms are done by then).
+    const std::size_t chunks = (m + reduction_chunk - 1) / reduction_chunk;
+    scratch.chunk_totals.resize(chunks);
+    detail::threaded_pair_forces(
+        p, list, law, force, scratch, v, damping,
+        [&](std::size_t t, const ThreadedScatterPlan& plan) {
+          const std::size_t from = (plan.pair_begin[t] + reduction_chunk - 1) / reduction_chunk;
+          const std::size_t to = (plan.pair_begin[t + 1] + reduction_chunk - 1) / reduction_chunk;
+          for (std::size_t c = from; c < to; ++c)
+            scratch.chunk_totals[c] = pair_summary_of(scratch, c * reduction_chunk,
+                                                      std::min(m, (c + 1) * reduction_chunk));
+        });
     ForceSummary s;
     for (const ForceSummary& c : scratch.chunk_totals)
       s = add_summaries(s, c);
