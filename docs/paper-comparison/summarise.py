@@ -221,7 +221,7 @@ def main():
                      "# The paper's experiment: collected numbers\n\n")
     sys.stdout.write(claims_section(data))
     sys.stdout.write(rate_section(data))
-    sys.stdout.write(rate_section(data, "rate5000-d*.csv", "paper damping, N = 5000, seeds 1-2 so far (1-4 planned)"))
+    sys.stdout.write(rate_section(data, "rate5000-d*.csv", "paper damping, N = 5000, seeds 1-4"))
     sys.stdout.write(paired_section(data))
     sys.stdout.write(cost_section(data))
 
