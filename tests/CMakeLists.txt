@@ -18,7 +18,14 @@ foreach(src ${test_sources})
   endif()
   # Tests tagged [validation] are long physics runs: they carry the ctest label
   # "validation" and are left out of the default run (ctest -LE validation).
-  catch_discover_tests(${name} TEST_SPEC "~[validation]" TEST_PREFIX "${name}: ")
+  # A test of threads inside a run wants the CPUs to itself: beside another test its threads
+  # wait on each other's time slices, and a second of work takes minutes.
+  set(serial_property "")
+  if(name MATCHES "threads")
+    set(serial_property PROPERTIES RUN_SERIAL TRUE)
+  endif()
+  catch_discover_tests(${name} TEST_SPEC "~[validation]" TEST_PREFIX "${name}: "
+                       ${serial_property})
   file(READ ${src} text)
   string(FIND "${text}" "[validation]" has_validation)
   if(has_validation GREATER -1)
