@@ -24,6 +24,43 @@
 
 namespace bijam {
 
+namespace detail {
+
+// The loops of a step over coordinates [begin, end), with their scalars as parameters: kept in
+// a closure, a scalar would be reloaded after every store to v or x (a double store may alias
+// it), and the loop would not be vectorised.
+
+// The first half kick with the drag, the drift, the box's rescaling and the dashpot's velocity
+// prediction (see DemSystem); returns the largest velocity's magnitude_key.
+inline std::int32_t kick_and_drift(std::size_t begin, std::size_t end, double* x, double* v,
+                                   double* vp, const double* f, const double* im, double h,
+                                   double c, double dt, double s) {
+  std::int32_t fastest = 0;
+  for (std::size_t q = begin; q < end; ++q) {
+    const double kick = h * f[q] * im[q];
+    v[q] = c * v[q] + kick;
+    x[q] = (x[q] + dt * v[q]) * s;
+    vp[q] = c * (v[q] + kick);
+    fastest = std::max(fastest, magnitude_key(v[q]));
+  }
+  return fastest;
+}
+
+// The second half kick with the drag; returns how many velocities are not finite. Counting,
+// not testing, keeps the loop free of exits (and SIMD); v * 0 is not 0 exactly when v is NaN
+// or infinite.
+inline std::size_t second_kick(std::size_t begin, std::size_t end, double* v, const double* f,
+                               const double* im, double h, double c) {
+  std::size_t not_finite = 0;
+  for (std::size_t q = begin; q < end; ++q) {
+    v[q] = c * (v[q] + h * f[q] * im[q]);
+    not_finite += v[q] * 0.0 == 0.0 ? 0 : 1;
+  }
+  return not_finite;
+}
+
+} // namespace detail
+
 // A box that does not move (stage II, tests).
 struct FixedBox {
   double l;
@@ -179,16 +216,8 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     const double s = l_new / packing_.box;
     // The prediction needs only F(t), so it rides along with the first kick.
     const std::int32_t fastest =
-        parallel_max(n2, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
-          std::int32_t part = 0;
-          for (std::size_t q = begin; q < end; ++q) {
-            const double kick = h * f[q] * im[q];
-            v[q] = c * v[q] + kick;
-            x[q] = (x[q] + dt * v[q]) * s;
-            vp[q] = c * (v[q] + kick);
-            part = std::max(part, magnitude_key(v[q]));
-          }
-          return part;
+        parallel_max(n2, std::int32_t{0}, [=](std::size_t begin, std::size_t end) {
+          return detail::kick_and_drift(begin, end, x, v, vp, f, im, h, c, dt, s);
         });
     // In units of the box, each coordinate moved by dt v / L (the rescaling
     // apart), so no disk moved further than sqrt(2) dt max |v_q| / L: the list
@@ -196,17 +225,13 @@ std::size_t DemSystem::advance_with(const Law& law, std::size_t max_steps, const
     const double moved = std::sqrt(2.0) * dt * above_magnitude_key(fastest) / packing_.box;
     packing_.box = l_new;
     list_.update(packing_, moved);
-    // The second kick follows each thread's forces on that thread. Counting, not testing,
-    // keeps the loop free of exits (and SIMD); v * 0 is not 0 exactly when v is NaN or infinite.
+    // The second kick follows each thread's forces on that thread.
     std::atomic<std::size_t> not_finite{0};
-    compute_forces(law, vp, box.strain_rate(t_new), [&](std::size_t first, std::size_t last) {
-      std::size_t part = 0;
-      for (std::size_t q = 2 * first; q < 2 * last; ++q) {
-        v[q] = c * (v[q] + h * f[q] * im[q]);
-        part += v[q] * 0.0 == 0.0 ? 0 : 1;
-      }
-      not_finite.fetch_add(part, std::memory_order_relaxed);
-    });
+    compute_forces(law, vp, box.strain_rate(t_new),
+                   [&not_finite, v, f, im, c, h](std::size_t first, std::size_t last) {
+                     not_finite.fetch_add(detail::second_kick(2 * first, 2 * last, v, f, im, h, c),
+                                          std::memory_order_relaxed);
+                   });
     t_ = t_new;
     ++steps_;
     if (not_finite > 0 || beyond_guard_ > 0)

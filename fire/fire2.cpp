@@ -117,6 +117,35 @@ StepSums chunked_step_sums(const double* f, const double* v, std::size_t dofs) {
       add_step_sums);
 }
 
+// The loops of a step over coordinates [begin, end), with their scalars as parameters: kept in
+// a closure, a scalar would be reloaded after every store to x or v (a double store may alias
+// it), and the loop would not be vectorised. Each returns the largest velocity's
+// magnitude_key (before the velocities are zeroed, in the first).
+
+// The inertia correction: half of the last move undone, the velocities zeroed.
+std::int32_t undo_half_move(std::size_t begin, std::size_t end, double* x, double* v, double dt) {
+  std::int32_t fastest = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    x[k] -= 0.5 * dt * v[k];
+    fastest = std::max(fastest, magnitude_key(v[k]));
+    v[k] = 0.0;
+  }
+  return fastest;
+}
+
+// The kick v + dt F, FIRE's mixing of it with F, and the move.
+std::int32_t kick_mix_and_move(std::size_t begin, std::size_t end, double* x, double* v,
+                               const double* f, double dt, double keep, double steer) {
+  std::int32_t fastest = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const double kicked = v[k] + dt * f[k];
+    v[k] = keep * kicked + steer * f[k];
+    x[k] += dt * v[k];
+    fastest = std::max(fastest, magnitude_key(v[k]));
+  }
+  return fastest;
+}
+
 } // namespace
 
 MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const MinimiserSettings& s) {
@@ -190,14 +219,8 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
       }
       // Undo half of the last move, which overshot: the paper's inertia correction.
       const std::int32_t fastest =
-          parallel_max(dofs, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
-            std::int32_t part = 0;
-            for (std::size_t k = begin; k < end; ++k) {
-              x[k] -= 0.5 * dt * v[k];
-              part = std::max(part, magnitude_key(v[k]));
-              v[k] = 0.0;
-            }
-            return part;
+          parallel_max(dofs, std::int32_t{0}, [=](std::size_t begin, std::size_t end) {
+            return undo_half_move(begin, end, x, v, dt);
           });
       undone = 0.5 * dt * above_magnitude_key(fastest);
       power = 0.0;
@@ -211,15 +234,8 @@ MinimiserReport Fire2Minimiser::minimise(EnergyLandscape& landscape, const Minim
     const double keep = 1.0 - alpha;
     const double steer = force_norm2 > 0.0 ? alpha * std::sqrt(kicked_norm2 / force_norm2) : 0.0;
     const std::int32_t fastest =
-        parallel_max(dofs, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
-          std::int32_t part = 0;
-          for (std::size_t k = begin; k < end; ++k) {
-            const double kicked = v[k] + dt * f[k];
-            v[k] = keep * kicked + steer * f[k];
-            x[k] += dt * v[k];
-            part = std::max(part, magnitude_key(v[k]));
-          }
-          return part;
+        parallel_max(dofs, std::int32_t{0}, [=](std::size_t begin, std::size_t end) {
+          return kick_mix_and_move(begin, end, x, v, f, dt, keep, steer);
         });
     // Each coordinate moved by at most undone + dt max |v_k|, so no disk moved
     // further than sqrt(2) times that since the last evaluation: the list needs

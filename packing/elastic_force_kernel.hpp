@@ -380,19 +380,22 @@ ForceSummary pair_forces_into(const Packing& p, const NeighbourList& list, const
   // One thread: the scatter and the chunks' totals in one sweep (chunked_pair_summary's sums).
   for (std::size_t begin = 0; begin < m; begin += reduction_chunk) {
     const std::size_t end = std::min(m, begin + reduction_chunk);
-    ForceSummary c;
+    // Plain locals: a ForceSummary whose address reaches add_summaries would live in memory,
+    // stored after every force (a double store might alias it).
+    double energy = 0.0, virial = 0.0, largest = 0.0;
+    std::size_t contacts = 0;
     for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t i = pairs[k].i, j = pairs[k].j;
       f[2 * i] += fx[k];
       f[2 * i + 1] += fy[k];
       f[2 * j] -= fx[k];
       f[2 * j + 1] -= fy[k];
-      c.energy += en[k];
-      c.virial += vi[k];
-      c.contacts += ov[k] >= 0.0 ? 1 : 0;
-      c.max_overlap = ov[k] > c.max_overlap ? ov[k] : c.max_overlap;
+      energy += en[k];
+      virial += vi[k];
+      contacts += ov[k] >= 0.0 ? 1 : 0;
+      largest = ov[k] > largest ? ov[k] : largest;
     }
-    s = add_summaries(s, c);
+    s = add_summaries(s, ForceSummary{energy, virial, contacts, largest});
   }
   return s;
 }

@@ -47,7 +47,7 @@ double largest_squared_move(const Packing& p, const std::vector<double>& reduced
   const double* x = p.pos.data();
   const double* x0 = reduced_ref.data();
   const std::int32_t largest =
-      parallel_max(n, std::int32_t{0}, [&](std::size_t begin, std::size_t end) {
+      parallel_max(n, std::int32_t{0}, [=](std::size_t begin, std::size_t end) {
         std::int32_t part = 0;
         for (std::size_t i = begin; i < end; ++i) {
           const double du = minimum_image(x[2 * i] * inv_box - x0[2 * i], 1.0, 1.0);
@@ -308,9 +308,11 @@ void NeighbourList::refresh_near(const Packing& p) {
     });
   }
   reduced_at_near_.resize(2 * p.size());
-  parallel_ranges(2 * p.size(), [&](std::size_t begin, std::size_t end) {
+  double* reduced = reduced_at_near_.data();
+  parallel_ranges(2 * p.size(), [=](std::size_t begin, std::size_t end) {
+    const double scale = inv_box; // a local: the closure's copy would be reloaded per store
     for (std::size_t k = begin; k < end; ++k)
-      reduced_at_near_[k] = x[k] * inv_box;
+      reduced[k] = x[k] * scale;
   });
   box_at_near_ = box;
   moved_since_near_ = 0.0;
