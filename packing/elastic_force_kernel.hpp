@@ -120,6 +120,15 @@ pair_terms(std::size_t m, const PairIndex* __restrict pr, const double* __restri
   }
 }
 
+// The first pass's per-pair results sized for m pairs.
+inline void size_pair_results(PairScratch& scratch, std::size_t m) {
+  scratch.fx.resize(m);
+  scratch.fy.resize(m);
+  scratch.energy.resize(m);
+  scratch.virial.resize(m);
+  scratch.overlap.resize(m);
+}
+
 // Refreshes the per-pair constants of scratch if they are not those of this list build.
 // The damping's pair constant may depend only on the radii and on parameters that
 // stay fixed for the owner of the scratch (DemSystem: psi).
@@ -214,11 +223,7 @@ void threaded_pair_forces(const Packing& p, const NeighbourList& list, const Law
                           const Damping& damping, AfterPart&& after_part) {
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
-  scratch.fx.resize(m);
-  scratch.fy.resize(m);
-  scratch.energy.resize(m);
-  scratch.virial.resize(m);
-  scratch.overlap.resize(m);
+  size_pair_results(scratch, m);
   pair_constants(p, list, damping, scratch);
   force.resize(2 * p.size());
   ThreadedScatterPlan& plan = scratch.scatter_plan;
@@ -245,11 +250,7 @@ void pair_terms_into(const Packing& p, const NeighbourList& list, const Law& law
                      PairScratch& scratch, const double* v = nullptr, const Damping& damping = {}) {
   const std::vector<PairIndex>& pairs = list.pairs();
   const std::size_t m = pairs.size();
-  scratch.fx.resize(m);
-  scratch.fy.resize(m);
-  scratch.energy.resize(m);
-  scratch.virial.resize(m);
-  scratch.overlap.resize(m);
+  detail::size_pair_results(scratch, m);
   detail::pair_constants(p, list, damping, scratch);
   const double* pc = Damping::damped ? scratch.pair_constant.data() : nullptr;
   // Each pair's terms are its own: any split of the pairs gives the same numbers.

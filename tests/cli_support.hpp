@@ -237,4 +237,32 @@ inline std::size_t lines(const std::string& s) {
   return n;
 }
 
+// The table's rows as CSV, each without its wall_s cell (the one that differs between runs);
+// a table that cannot be made is one row saying so, which no comparison passes.
+inline std::vector<std::string> rows_without_timing(const TempDir& dir, const TempDir& cap,
+                                                    const std::string& file) {
+  const Outcome t = run_bijam("table " + file + " --csv", dir.path, cap.path);
+  if (t.status != 0)
+    return {"bijam table " + file + " failed: " + t.err};
+  std::istringstream in(t.out);
+  std::vector<std::string> rows;
+  std::size_t wall = std::string::npos;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');)
+      cells.push_back(c);
+    if (wall == std::string::npos)
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        if (cells[k] == "wall_s")
+          wall = k;
+    std::string row;
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (k != wall)
+        row += cells[k] + ',';
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 } // namespace bijam::test

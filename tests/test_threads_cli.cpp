@@ -94,32 +94,6 @@ nlohmann::json computed(const std::string& json_line) {
   return j;
 }
 
-// The table's CSV rows, each without its wall_s cell.
-std::vector<std::string> rows_without_timing(const TempDir& dir, const TempDir& cap,
-                                             const std::string& file) {
-  const Outcome t = run_bijam("table " + file + " --csv", dir.path, cap.path);
-  REQUIRE(t.status == 0);
-  std::istringstream in(t.out);
-  std::vector<std::string> rows;
-  std::size_t wall = std::string::npos;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');)
-      cells.push_back(c);
-    if (wall == std::string::npos)
-      for (std::size_t k = 0; k < cells.size(); ++k)
-        if (cells[k] == "wall_s")
-          wall = k;
-    std::string row;
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      if (k != wall)
-        row += cells[k] + ',';
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // `args` exits with status 2 and one line on stderr that contains `says`, and writes nothing.
 void refused(const std::string& args, const std::string& says) {
   TempDir dir("threads_refused"), cap("threads_refused_cap");
