@@ -6,6 +6,7 @@
 // another T reuses what it has.
 #include "cli_support.hpp"
 
+#include "app/study_driver.hpp"
 #include "backends/backend_registry.hpp"
 #include "backends/run_spec.hpp"
 #include "packing/error.hpp"
@@ -19,11 +20,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <sched.h>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 using namespace bijam::test;
@@ -59,13 +58,9 @@ std::string probe_says(const bijam::RunSpec& spec) {
   return "no failure";
 }
 
-// The CPUs this process may use, as bijam counts them (app/study_driver.cpp, usable_cpus).
+// The CPUs this process may use, as bijam counts them.
 std::size_t cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
-    return static_cast<std::size_t>(CPU_COUNT(&set));
-  return std::max(1u, std::thread::hardware_concurrency());
+  return bijam::app::usable_cpus();
 }
 
 // The threads compared with 1: 2 where this process may use 2 CPUs.
