@@ -1,5 +1,6 @@
 #include "io/analysis_file.hpp"
 
+#include "io/dimension_words.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_states.hpp"
 #include "packing/dimension.hpp"
@@ -25,9 +26,10 @@ const char* rule_prefix(BackboneRule r) {
   return r == BackboneRule::Pruned ? "pruned_" : "z4_";
 }
 
+// Wordings of io/dimension_words.hpp, as every description of this file.
 const char* rule_words(BackboneRule r) {
-  return r == BackboneRule::Pruned ? "under the pruned rule (k = 3 core)"
-                                   : "under the z4 rule (the paper's Z >= 4)";
+  return r == BackboneRule::Pruned ? "under the pruned rule (k = {core} core)"
+                                   : "under the z4 rule (the paper's Z >= {rigid})";
 }
 
 void add_rule(Summary& s, const RuleAnalysis& r) {
@@ -49,12 +51,12 @@ void add_rule(Summary& s, const RuleAnalysis& r) {
   put("excess_contacts", static_cast<std::int64_t>(r.isostaticity.excess()));
 }
 
-void write_summary(hdf5::Group& g, const Summary& summary) {
+void write_summary(hdf5::Group& g, const Summary& summary, int dimension) {
   for (const auto& [key, value] : summary) {
     if (!value)
       continue;
     // Doc holds views: the strings they point into must outlive the writes.
-    const SummaryKeyDoc described = analysis_key_doc(key);
+    const SummaryKeyDoc described = analysis_key_doc(key, dimension);
     const hdf5::Doc doc = described.doc();
     std::visit(
         [&, &k = key](const auto& v) {
@@ -118,53 +120,57 @@ Summary analysis_summary(const AnalysedState& state, const std::string& contact)
   return s;
 }
 
-SummaryKeyDoc analysis_key_doc(const std::string& key) {
+SummaryKeyDoc analysis_key_doc(const std::string& key, int dimension) {
+  const DimensionWords& words = dimension_words(dimension);
   struct Fixed {
     const char *key, *units, *description;
   };
   static constexpr Fixed fixed[] = {
-      {"box", "d_L", "side of the periodic square box"},
-      {"phi", "1", "packing fraction, sum of disk areas / box area"},
+      {"box", "d_L", "side of the periodic {square} box"},
+      {"phi", "1", "packing fraction, sum of {disk} {areas} / box {area}"},
       {"rule", "text", "backbone rule of the stored class (pruned or paper)"},
       {"contacts", "count", "contacts N_c: pairs with elastic energy above the contact floor"},
-      {"Z", "1", "mean contact number over all disks, 2 N_c / N"},
-      {"P", "F_0/d_L", "virial pressure of the elastic contact forces"},
-      {"E", "F_0 d_L", "elastic energy per disk"},
+      {"Z", "1", "mean contact number over all {disks}, 2 N_c / N"},
+      {"P", "{pressure}", "virial pressure of the elastic contact forces"},
+      {"E", "F_0 d_L", "elastic energy per {disk}"},
       {"alpha", "d_L", "mean overlap, sum of contact overlaps / (d_L N_c)"},
       {"alpha_max", "d_L", "largest contact overlap"},
       {"rigid", "flag", "1: E above energy_threshold (the FIRE backend's jammed state)"},
-      {"energy_threshold", "F_0 d_L", "rigidity threshold on the energy per disk"},
+      {"energy_threshold", "F_0 d_L", "rigidity threshold on the energy per {disk}"},
       {"minimiser", "text", "minimiser that relaxed the state at fixed box"},
       {"converged", "flag", "1: the minimisation reached its force criterion"},
       {"force_evaluations", "count", "force evaluations of the minimisation"},
   };
   for (const Fixed& f : fixed)
     if (key == f.key)
-      return {f.units, f.description};
+      return {in_words(f.units, words), in_words(f.description, words)};
   struct PerRule {
     const char *stem, *units, *description;
   };
   static constexpr PerRule per[] = {
-      {"backbone_L", "count", "large backbone disks"},
-      {"backbone_S", "count", "small backbone disks"},
-      {"marginal_L", "count", "large marginal disks (Z = 3; none under the pruned rule)"},
-      {"marginal_S", "count", "small marginal disks (Z = 3; none under the pruned rule)"},
+      {"backbone_L", "count", "large backbone {disks}"},
+      {"backbone_S", "count", "small backbone {disks}"},
+      {"marginal_L", "count",
+       "large marginal {disks} (Z = {marginal}; none under the pruned rule)"},
+      {"marginal_S", "count",
+       "small marginal {disks} (Z = {marginal}; none under the pruned rule)"},
       {"rattlers_L", "count", "large rattlers"},
       {"rattlers_S", "count", "small rattlers"},
       {"n_L", "1", "N_L^c / N_L"},
       {"n_S", "1", "N_S^c / N_S"},
       {"n_L_of_all", "1", "N_L^c / N (the paper's normalisation)"},
       {"n_S_of_all", "1", "N_S^c / N (the paper's normalisation)"},
-      {"Z_backbone", "1", "2 x contacts among the backbone disks / their number"},
-      {"backbone_contacts", "count", "contacts among the backbone disks"},
-      {"isostatic_contacts", "count", "2 N' - 1, the contacts of an isostatic periodic backbone"},
+      {"Z_backbone", "1", "2 x contacts among the backbone {disks} / their number"},
+      {"backbone_contacts", "count", "contacts among the backbone {disks}"},
+      {"isostatic_contacts", "count",
+       "{isostatic}, the contacts of an isostatic periodic backbone"},
       {"excess_contacts", "count", "backbone contacts minus isostatic contacts"},
   };
   for (BackboneRule r : {BackboneRule::Pruned, BackboneRule::Paper})
     for (const PerRule& q : per)
       if (key == std::string(rule_prefix(r)) + q.stem)
-        return {q.units, fmt::format("{} {}", q.description, rule_words(r))};
-  return summary_key_doc(key);
+        return {q.units, in_words(fmt::format("{} {}", q.description, rule_words(r)), words)};
+  return summary_key_doc(key, dimension);
 }
 
 void write_analysis_file(const std::string& path, const AnalysisRecord& record) {
@@ -184,7 +190,7 @@ void write_analysis_file(const std::string& path, const AnalysisRecord& record) 
     for (const AnalysedState& s : record.states) {
       detail::write_state(states, s.name, s.analysis.state);
       hdf5::Group a = analysis.create_group(s.name);
-      write_summary(a, analysis_summary(s, record.contact));
+      write_summary(a, analysis_summary(s, record.contact), s.analysis.state.packing.dimension);
     }
   });
 }

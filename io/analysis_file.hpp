@@ -35,7 +35,7 @@ struct AnalysedState {
 
 struct AnalysisRecord {
   std::string input, input_format, contact;
-  std::string rule; // the backbone rule of the stored class: pruned or paper
+  std::string rule;          // the backbone rule of the stored class: pruned or paper
   double length_scale = 1.0; // the input's lengths times this are bijam's (d_L = 1)
   std::vector<AnalysedState> states;
 };
@@ -49,15 +49,16 @@ struct AnalysisRecord {
 //   <r>backbone_contacts, <r>isostatic_contacts, <r>excess_contacts; then, for a
 //   minimised state, minimiser, converged, force_evaluations.
 Summary analysis_summary(const AnalysedState& s, const std::string& contact);
-// The units and description of an analysis_summary key (empty for an unknown one).
-SummaryKeyDoc analysis_key_doc(const std::string& key);
+// The units and description of an analysis_summary key (empty for an unknown one), in the
+// words of the state's dimension (io/dimension_words.hpp).
+SummaryKeyDoc analysis_key_doc(const std::string& key, int dimension);
 
 // Written atomically: a file at path is always complete.
 void write_analysis_file(const std::string& path, const AnalysisRecord& record);
 bool is_analysis_file(const std::string& path);
 struct StoredAnalysis {
-  std::string contact; // the law the states were analysed with
-  std::string rule;    // the backbone rule of their class
+  std::string contact;                                   // the law the states were analysed with
+  std::string rule;                                      // the backbone rule of their class
   std::vector<std::pair<std::string, FullState>> states; // by name, in the file's order
 };
 // Throws InputError for a file that is not an analysis file, of another schema,

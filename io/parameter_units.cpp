@@ -1,5 +1,7 @@
 #include "io/parameter_units.hpp"
 
+#include "io/dimension_words.hpp"
+
 #include <array>
 #include <utility>
 
@@ -7,6 +9,7 @@ namespace bijam {
 
 namespace {
 
+// Units are wordings of io/dimension_words.hpp ({pressure}), filled in for the run's dimension.
 using Entry = std::pair<std::string_view, std::string_view>;
 
 constexpr auto units = std::to_array<Entry>({
@@ -41,7 +44,7 @@ constexpr auto units = std::to_array<Entry>({
     {"rigidity_criterion", "text"},
     {"persistence", "count"},
     {"energy_threshold", "F_0 d_L"},
-    {"pressure_threshold", "F_0/d_L"},
+    {"pressure_threshold", "{pressure}"},
     {"reanalysed", "flag"},
     {"reanalysis", "text"},
     // FIRE (fire/fire_backend.hpp).
@@ -87,7 +90,7 @@ constexpr auto units = std::to_array<Entry>({
     {"sample_dphi", "1"},
     {"decompression_margin", "1"},
     {"overlap_guard", "1"},
-    {"gas_pressure_below_j1", "F_0/d_L"},
+    {"gas_pressure_below_j1", "{pressure}"},
     {"steps", "count"},
     {"neighbour_rebuilds", "count"},
     {"relaxed", "flag"},
@@ -106,10 +109,10 @@ constexpr auto stage_units = std::to_array<Entry>({
 
 } // namespace
 
-std::string parameter_units(std::string_view key) {
+std::string parameter_units(std::string_view key, int dimension) {
   for (const auto& [name, unit] : units)
     if (key == name)
-      return std::string(unit);
+      return in_words(unit, dimension_words(dimension));
   constexpr std::string_view prefix = "stage_";
   if (key.substr(0, prefix.size()) == prefix) {
     const std::string_view rest = key.substr(prefix.size());

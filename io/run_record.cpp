@@ -1,5 +1,6 @@
 #include "io/run_record.hpp"
 
+#include "io/dimension_words.hpp"
 #include "io/parameter_units.hpp"
 #include "io/run_states.hpp"
 
@@ -157,7 +158,7 @@ void write_run(Group& root, const RunResult& r) {
     // name in a units group beside it.
     Group u = p.create_group(units_group);
     for (const auto& [key, value] : r.parameters.values)
-      if (const std::string unit = parameter_units(key); !unit.empty())
+      if (const std::string unit = parameter_units(key, c.dimension); !unit.empty())
         u.set_string(key, unit);
   }
   {
@@ -179,14 +180,14 @@ void write_run(Group& root, const RunResult& r) {
     for (const auto& [key, value] : run_summary(r))
       if (value) {
         write_parameter(s, key, *value);
-        if (const std::string unit = summary_key_doc(key).units; !unit.empty())
+        if (const std::string unit = summary_key_doc(key, c.dimension).units; !unit.empty())
           u.set_string(key, unit);
       }
   }
   {
     Group traces = root.create_group("traces");
     for (const Trace& t : r.traces)
-      write_trace(traces, t);
+      write_trace(traces, t, c.dimension);
   }
   {
     Group states = root.create_group("states");
@@ -368,7 +369,9 @@ Summary run_summary(const RunResult& r) {
 
 // ---- what the summary's keys mean ----------------------------------------------
 
-SummaryKeyDoc summary_key_doc(const std::string& key) {
+SummaryKeyDoc summary_key_doc(const std::string& key, int dimension) {
+  // Wordings of io/dimension_words.hpp, in the words of the run's dimension.
+  const DimensionWords& words = dimension_words(dimension);
   struct Fixed {
     const char *key, *units, *description;
   };
@@ -379,12 +382,12 @@ SummaryKeyDoc summary_key_doc(const std::string& key) {
       {"seed", "index", "seed of the initial configuration (unsigned 64-bit)"},
       {"dimension", "1", "3: spheres in a periodic cube, X_S by volume (delta^3; absent: disks)"},
       {"delta", "1", "size ratio r_S / r_L"},
-      {"xs", "1", "realised X_S = N_S delta^2 / (N_L + N_S delta^2)"},
-      {"xs_requested", "1", "requested area fraction of the small disks X_S"},
-      {"fn", "1", "realised number fraction of the small disks N_S / N"},
-      {"N", "count", "number of disks"},
-      {"N_L", "count", "number of large disks"},
-      {"N_S", "count", "number of small disks"},
+      {"xs", "1", "realised X_S = N_S {delta_d} / (N_L + N_S {delta_d})"},
+      {"xs_requested", "1", "requested {area} fraction of the small {disks} X_S"},
+      {"fn", "1", "realised number fraction of the small {disks} N_S / N"},
+      {"N", "count", "number of {disks}"},
+      {"N_L", "count", "number of large {disks}"},
+      {"N_S", "count", "number of small {disks}"},
       {"converged", "flag", "1: every minimisation or stage reached its criterion"},
       {"transitions", "count", "jamming transitions found (0 never jammed, 1 or 2)"},
       {"phi_J1", "1", "packing fraction of the first jamming transition"},
@@ -399,31 +402,32 @@ SummaryKeyDoc summary_key_doc(const std::string& key) {
   };
   for (const Fixed& f : fixed)
     if (key == f.key)
-      return {f.units, f.description};
+      return {f.units, in_words(f.description, words)};
   // Per transition k: the stem, k, then the qualifier (n_L1, n_L1_of_all, Z1_backbone).
   struct PerTransition {
     const char *stem, *qualifier, *units, *description;
   };
   static constexpr PerTransition per[] = {
-      {"n_L", "", "1", "large disks' backbone fraction N_L^c / N_L"},
-      {"n_S", "", "1", "small disks' backbone fraction N_S^c / N_S"},
-      {"n_L", "_of_all", "1", "large backbone disks over all disks N_L^c / N"},
-      {"n_S", "_of_all", "1", "small backbone disks over all disks N_S^c / N"},
+      {"n_L", "", "1", "large {disks}' backbone fraction N_L^c / N_L"},
+      {"n_S", "", "1", "small {disks}' backbone fraction N_S^c / N_S"},
+      {"n_L", "_of_all", "1", "large backbone {disks} over all {disks} N_L^c / N"},
+      {"n_S", "_of_all", "1", "small backbone {disks} over all {disks} N_S^c / N"},
       {"alpha", "", "d_L", "mean overlap sum alpha / (d_L N_c)"},
-      {"Z", "", "1", "mean contact number over all disks"},
-      {"Z", "_backbone", "1", "mean contact number of the backbone disks among themselves"},
-      {"P", "", "F_0/d_L", "virial pressure"},
-      {"E", "", "F_0 d_L", "elastic energy per disk"},
-      {"rattlers", "", "1", "fraction of the disks that are rattlers"},
-      {"backbone_disks", "", "count", "backbone disks N'"},
-      {"backbone_contacts", "", "count", "contacts among the backbone disks"},
+      {"Z", "", "1", "mean contact number over all {disks}"},
+      {"Z", "_backbone", "1", "mean contact number of the backbone {disks} among themselves"},
+      {"P", "", "{pressure}", "virial pressure"},
+      {"E", "", "F_0 d_L", "elastic energy per {disk}"},
+      {"rattlers", "", "1", "fraction of the {disks} that are rattlers"},
+      {"backbone_disks", "", "count", "backbone {disks} N'"},
+      {"backbone_contacts", "", "count", "contacts among the backbone {disks}"},
       {"isostatic_contacts", "", "count",
-       "2 N' - 1, the contacts of an isostatic periodic packing"},
+       "{isostatic}, the contacts of an isostatic periodic packing"},
   };
   for (int k = 1; k <= 2; ++k)
     for (const PerTransition& q : per)
       if (key == fmt::format("{}{}{}", q.stem, k, q.qualifier))
-        return {q.units, fmt::format("{} at phi_J{}", q.description, k)};
+        return {in_words(q.units, words),
+                fmt::format("{} at phi_J{}", in_words(q.description, words), k)};
   return {};
 }
 

@@ -76,18 +76,20 @@ using Summary = std::vector<std::pair<std::string, SummaryValue>>;
 //   then for k = 1 (at phi_J1) and k = 2 (at phi_J2; null without a second transition):
 //   n_Lk, n_Sk (per-species backbone fractions), n_Lk_of_all, n_Sk_of_all (over N),
 //   alphak (mean overlap / d_L), Zk (mean Z over all disks), Zk_backbone, Pk (pressure),
-//   Ek (energy per disk), rattlersk (rattler fraction), backbone_disksk (N'),
-//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (2 N' - 1); after the k
-//   = 1 block n_S1_window (n_S at phi_J1 as the second-transition rule read it); then wall_s,
+//   Ek (energy per disk), rattlersk (rattler fraction), backbone_disksk (N', spheres in 3D),
+//   backbone_contactsk (contacts inside the backbone), isostatic_contactsk (d (N' - 1) + 1); after
+//   the k = 1 block n_S1_window (n_S at phi_J1 as the second-transition rule read it); then wall_s,
 //   force_evaluations, minimisations, steps, warnings (joined by "; ").
 Summary run_summary(const RunResult& result);
 
 // The units and description of a summary key (and of the table column of that name in
-// sweep, convergence and scaling files); empty strings for a key run_summary lacks.
+// sweep, convergence and scaling files) in the words of a dimension (io/dimension_words.hpp:
+// P1 is in F_0/d_L^2 in 3D, N counts spheres); empty strings for a key run_summary lacks.
+// The 2D default is for the study tables, whose writers do not know their runs' dimension.
 struct SummaryKeyDoc {
   std::string units, description;
   hdf5::Doc doc() const { return {units, description}; }
 };
-SummaryKeyDoc summary_key_doc(const std::string& key);
+SummaryKeyDoc summary_key_doc(const std::string& key, int dimension = 2);
 
 } // namespace bijam

@@ -1,5 +1,6 @@
 #include "io/run_states.hpp"
 
+#include "io/dimension_words.hpp"
 #include "packing/dimension.hpp"
 #include "packing/error.hpp"
 
@@ -26,35 +27,37 @@ struct DoubleField {
 };
 
 // Units (docs/definitions.md, "Units and model"): lengths in d_L, the large-disk diameter; forces
-// in F_0, the contact constant's unit (k d_L harmonic, E* d_L^2 Hertz); energies in F_0 d_L; the 2D
-// virial pressure in F_0 / d_L.
+// in F_0, the contact constant's unit (k d_L harmonic, E* d_L^2 Hertz); energies in F_0 d_L; the
+// virial pressure in F_0 / d_L^(d-1). Units and descriptions are wordings of
+// io/dimension_words.hpp, filled in with the words of the file's dimension.
 constexpr DoubleField double_fields[] = {
-    {"phi", "phi", &StateObservables::phi, "1", "packing fraction, sum of disk areas / box area"},
-    {"P", "pressure", &StateObservables::pressure, "F_0/d_L",
+    {"phi", "phi", &StateObservables::phi, "1",
+     "packing fraction, sum of {disk} {areas} / box {area}"},
+    {"P", "pressure", &StateObservables::pressure, "{pressure}",
      "virial pressure of the elastic contact forces"},
     {"E", "energy_per_particle", &StateObservables::energy_per_particle, "F_0 d_L",
-     "elastic energy per disk (minimised energy for fire)"},
+     "elastic energy per {disk} (minimised energy for fire)"},
     {"K", "kinetic_per_particle", &StateObservables::kinetic_per_particle, "F_0 d_L",
-     "kinetic energy per disk (0 for fire)"},
+     "kinetic energy per {disk} (0 for fire)"},
     {"Z", "z_mean", &StateObservables::z_mean, "1",
-     "mean contact number over all disks (contacts above the energy floor)"},
+     "mean contact number over all {disks} (contacts above the energy floor)"},
     {"Z_backbone", "z_backbone", &StateObservables::z_backbone, "1",
-     "2 x contacts between backbone disks / number of backbone disks"},
+     "2 x contacts between backbone {disks} / number of backbone {disks}"},
     {"n_L", "n_large", &StateObservables::n_large, "1",
-     "backbone fraction of the large disks, N_L^c / N_L (the run's backbone rule)"},
+     "backbone fraction of the large {disks}, N_L^c / N_L (the run's backbone rule)"},
     {"n_S", "n_small", &StateObservables::n_small, "1",
-     "backbone fraction of the small disks, N_S^c / N_S (the run's backbone rule)"},
+     "backbone fraction of the small {disks}, N_S^c / N_S (the run's backbone rule)"},
     {"n_L_of_all", "n_large_of_all", &StateObservables::n_large_of_all, "1",
-     "large backbone disks over all disks, N_L^c / N (the paper's normalisation)"},
+     "large backbone {disks} over all {disks}, N_L^c / N (the paper's normalisation)"},
     {"n_S_of_all", "n_small_of_all", &StateObservables::n_small_of_all, "1",
-     "small backbone disks over all disks, N_S^c / N (the paper's normalisation)"},
+     "small backbone {disks} over all {disks}, N_S^c / N (the paper's normalisation)"},
     {"alpha", "mean_overlap", &StateObservables::mean_overlap, "d_L",
      "mean overlap, sum of contact overlaps / (d_L N_c)"},
     {"alpha_max", "max_overlap", &StateObservables::max_overlap, "d_L", "largest contact overlap"},
     {"rattlers", "rattler_fraction", &StateObservables::rattler_fraction, "1",
-     "fraction of the disks that are rattlers"},
+     "fraction of the {disks} that are rattlers"},
     {"pruned_n_L", "pruned_n_large", &StateObservables::pruned_n_large, "1",
-     "N_L^c / N_L under the pruned rule (rigid cluster, iterative removal of Z < 3)"},
+     "N_L^c / N_L under the pruned rule (rigid cluster, iterative removal of Z < {core})"},
     {"pruned_n_S", "pruned_n_small", &StateObservables::pruned_n_small, "1",
      "N_S^c / N_S under the pruned rule"},
     {"pruned_n_L_of_all", "pruned_n_large_of_all", &StateObservables::pruned_n_large_of_all, "1",
@@ -62,7 +65,7 @@ constexpr DoubleField double_fields[] = {
     {"pruned_n_S_of_all", "pruned_n_small_of_all", &StateObservables::pruned_n_small_of_all, "1",
      "N_S^c / N under the pruned rule"},
     {"z4_n_L", "z4_n_large", &StateObservables::z4_n_large, "1",
-     "N_L^c / N_L under the z4 rule (the paper's class Z >= 4)"},
+     "N_L^c / N_L under the z4 rule (the paper's class Z >= {rigid})"},
     {"z4_n_S", "z4_n_small", &StateObservables::z4_n_small, "1", "N_S^c / N_S under the z4 rule"},
     {"z4_n_L_of_all", "z4_n_large_of_all", &StateObservables::z4_n_large_of_all, "1",
      "N_L^c / N under the z4 rule"},
@@ -88,9 +91,10 @@ struct RuleClasses {
 };
 const RuleClasses rule_classes[] = {
     {"class_pruned", &FullState::cls_pruned,
-     "0 rattler, 2 backbone under the pruned rule (k = 3 core; it has no marginal class)"},
+     "0 rattler, 2 backbone under the pruned rule (k = {core} core; it has no marginal class)"},
     {"class_z4", &FullState::cls_z4,
-     "0 rattler (Z < 3), 1 marginal (Z = 3), 2 backbone (Z >= 4): the paper's classes"},
+     "0 rattler (Z < {marginal}), 1 marginal (Z = {marginal}), 2 backbone (Z >= {rigid}): the "
+     "paper's classes"},
 };
 
 std::vector<std::uint8_t> class_codes(const std::vector<ParticleClass>& cls, std::size_t n,
@@ -118,8 +122,9 @@ void check_branch_name(const std::string& branch) {
 
 } // namespace
 
-void write_trace(Group& traces, const Trace& t) {
+void write_trace(Group& traces, const Trace& t, int dimension) {
   check_branch_name(t.branch);
+  const DimensionWords& words = dimension_words(dimension);
   if (traces.has(t.branch))
     throw hdf5::Error(fmt::format("cannot store two traces of branch '{}'", t.branch));
   Group g = traces.create_group(t.branch);
@@ -127,7 +132,7 @@ void write_trace(Group& traces, const Trace& t) {
   for (const DoubleField& f : double_fields) {
     for (std::size_t k = 0; k < t.states.size(); ++k)
       column[k] = t.states[k].*f.member;
-    g.write_doubles(f.name, column, {f.units, f.description});
+    g.write_doubles(f.name, column, {in_words(f.units, words), in_words(f.description, words)});
   }
   std::vector<std::int64_t> contacts(t.states.size());
   std::vector<std::uint8_t> converged(t.states.size()), bisection(t.states.size());
@@ -233,23 +238,19 @@ void write_state(Group& states, const std::string& name, const FullState& s) {
                                   "(radii {}, positions {}, species {}, z {}, class {})",
                                   name, n, s.packing.pos.size(), s.packing.species.size(),
                                   s.z.size(), s.cls.size()));
+  const DimensionWords& words = dimension_words(s.packing.dimension);
   Group g = states.create_group(name);
   g.set_double("box", s.packing.box);
   write_observables(g, s.observables);
   g.set_string("species_codes", "0 large, 1 small");
   g.set_string("class_codes", "0 rattler, 1 marginal, 2 backbone");
-  if (d == 3)
-    g.write_matrix("positions", s.packing.pos, n, 3,
-                   {"d_L", "sphere centres, one row (x, y, z) per sphere; not wrapped into the "
-                           "box: a centre may lie outside [0, box), x mod box is its image "
-                           "inside"});
-  else
-    g.write_matrix("positions", s.packing.pos, n, 2,
-                   {"d_L", "disk centres, one row (x, y) per disk; not wrapped into the box: a "
-                           "centre may lie outside [0, box), x mod box is its image inside"});
+  g.write_matrix("positions", s.packing.pos, n, d,
+                 {"d_L", in_words("{disk} centres, one row {xy} per {disk}; not wrapped into the "
+                                  "box: a centre may lie outside [0, box), x mod box is its image "
+                                  "inside",
+                                  words)});
   g.write_doubles("radii", s.packing.radius,
-                  {"d_L", d == 3 ? "sphere radii (r_L = 1/2, r_S = delta/2)"
-                                 : "disk radii (r_L = 1/2, r_S = delta/2)"});
+                  {"d_L", in_words("{disk} radii (r_L = 1/2, r_S = delta/2)", words)});
   std::vector<std::uint8_t> species(n), cls(n);
   std::vector<std::int64_t> z(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -258,13 +259,15 @@ void write_state(Group& states, const std::string& name, const FullState& s) {
     z[k] = s.z[k];
   }
   g.write_uint8s("species", species, {"code", "0 large, 1 small"});
-  g.write_int64s(coordination_field, z,
-                 {"1", "contact number Z of each disk (contacts above the energy floor)"});
+  g.write_int64s(
+      coordination_field, z,
+      {"1", in_words("contact number Z of each {disk} (contacts above the energy floor)", words)});
   g.write_uint8s("class", cls,
                  {"code", "0 rattler, 1 marginal, 2 backbone (the run's backbone rule)"});
   for (const RuleClasses& r : rule_classes)
     if (!(s.*r.member).empty())
-      g.write_uint8s(r.dataset, class_codes(s.*r.member, n, name), {"code", r.description});
+      g.write_uint8s(r.dataset, class_codes(s.*r.member, n, name),
+                     {"code", in_words(r.description, words)});
 }
 
 FullState read_state(const Group& states, const std::string& name, std::int64_t schema) {

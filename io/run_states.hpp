@@ -25,12 +25,13 @@ inline std::size_t as_size(std::int64_t n, const std::string& what) {
   return static_cast<std::size_t>(n);
 }
 
-// /traces/<branch>: one dataset per field, one row per state.
-void write_trace(hdf5::Group& traces, const Trace& t);
+// /traces/<branch>: one dataset per field, one row per state, described in the words of the
+// run's dimension (a Trace holds observables only, so the dimension comes beside it).
+void write_trace(hdf5::Group& traces, const Trace& t, int dimension);
 Trace read_trace(const hdf5::Group& traces, const std::string& branch, std::int64_t schema);
 
 // /states/<name>: the observables as attributes, positions, radii, species, the
-// per-disk coordination and class.
+// per-disk coordination and class, described in the words of the packing's dimension.
 void write_state(hdf5::Group& states, const std::string& name, const FullState& s);
 FullState read_state(const hdf5::Group& states, const std::string& name, std::int64_t schema);
 
