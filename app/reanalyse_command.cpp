@@ -45,8 +45,8 @@ ReanalyseCommand::ReanalyseCommand(CLI::App& parent) {
   command_->add_option("-o,--output", output_, "the re-analysed file to write (never the input)")
       ->required();
   command_->add_option("--backbone", backbone_,
-                       "backbone rule: pruned (the rigid cluster) or paper (Z >= 4); default: "
-                       "the run's own");
+                       "backbone rule: pruned (the rigid cluster) or paper (Z >= 4 for disks, "
+                       "Z >= 5 for spheres); default: the run's own");
   command_->add_option("--ns-fraction", ns_fraction_,
                        "n_S that --ns-threshold applies to: species (N_S^c / N_S) or all "
                        "(N_S^c / N); default: the run's own");

@@ -3,6 +3,8 @@
 #include "io/hdf5_file.hpp"
 #include "io/run_record.hpp"
 #include "io/study_table_docs.hpp"
+#include "packing/dimension.hpp"
+#include "packing/error.hpp"
 #include "packing/version.hpp"
 
 #include <cmath>
@@ -216,6 +218,9 @@ void write_convergence_file(const std::string& path, const ConvergenceStudy& stu
     f.set_int64("N", static_cast<std::int64_t>(c.total()));
     f.set_int64("N_L", static_cast<std::int64_t>(c.n_large));
     f.set_int64("N_S", static_cast<std::int64_t>(c.n_small));
+    // Absent for disks, as in a run file, so that a 2D study's file is what it was before 3D.
+    if (c.dimension != 2)
+      f.set_int64("dimension", c.dimension);
     f.set_string("contact", study.contact);
     std::vector<std::string> seeds, rates;
     std::vector<std::uint64_t> seed_values;
@@ -301,6 +306,13 @@ ConvergenceContents read_convergence_file(const std::string& path) {
     c.fn = f.get_double("fn");
     c.n_large = static_cast<std::size_t>(f.get_int64("N_L"));
     c.n_small = static_cast<std::size_t>(f.get_int64("N_S"));
+    if (f.has_attribute("dimension")) {
+      const std::int64_t d = f.get_int64("dimension");
+      if (!valid_dimension(static_cast<int>(d)) || d != static_cast<int>(d))
+        throw InputError(
+            fmt::format("'{}' has dimension {}; 2 (disks) or 3 (spheres) are allowed", path, d));
+      c.dimension = static_cast<int>(d);
+    }
     s.contact = f.get_string("contact");
     s.seeds = f.read_uint64s("seeds");
     s.rates = f.read_doubles("rates");

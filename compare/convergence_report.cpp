@@ -5,6 +5,7 @@
 #include "figures/number_text.hpp"
 #include "figures/render.hpp"
 #include "figures/report_folder.hpp"
+#include "packing/dimension.hpp"
 #include "packing/version.hpp"
 
 #include <algorithm>
@@ -298,9 +299,11 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
                       FigureFormat format) {
   const std::string picture = picture_name("rate", format);
   const Composition& c = study.composition;
+  const char* particles = particle_noun(c.dimension);
   std::string s = std::string(convergence_report_marker) + "\n";
-  s += fmt::format("# Strain-rate convergence: delta = {:.4g}, X_S = {:.4g}, N = {}\n\n", c.delta,
-                   c.xs, c.total());
+  s += fmt::format("# Strain-rate convergence: delta = {:.4g}, X_S = {:.4g}, N = {}{}\n\n", c.delta,
+                   c.xs, c.total(),
+                   c.dimension == 2 ? "" : fmt::format(" {} ({}D)", particles, c.dimension));
   std::string rates, seeds;
   for (double r : study.rates)
     rates += (rates.empty() ? "" : ", ") + fmt::format("{:g}", r);
@@ -312,10 +315,10 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
   s += fmt::format(
       "Written by bijam {} (`{}`), recorded in `{}`. {} contact; N_L = {}, N_S = {} (X_S = {:.4f} "
       "realised, f_n = {:.4f}); seeds {}; DEM rates eps_dot t_c = {} in the {} damping "
-      "regime(s); FIRE once per seed on the same initial disks. {} runs, {} failed, {} not "
+      "regime(s); FIRE once per seed on the same initial {}. {} runs, {} failed, {} not "
       "converged.\n\n",
       version, study.command, record, study.contact, c.n_large, c.n_small, c.xs, c.fn, seeds, rates,
-      dampings, a.runs, a.failed, a.unconverged);
+      dampings, particles, a.runs, a.failed, a.unconverged);
   if (!study.run_arguments.empty()) {
     std::string args;
     for (const auto& x : study.run_arguments)
@@ -337,7 +340,7 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
   if (!a.notes.empty())
     s += "\n";
 
-  s += count_trends_markdown(a.counts);
+  s += count_trends_markdown(a.counts, particles);
 
   s += "## Figure\n\n![phi_J against the strain rate](" + picture +
        ")\n\n"
@@ -345,8 +348,9 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
        "(orange: paper damping, blue: overdamped; drawn 4 % either side of their rate so the "
        "bars do not overlap), the fit (solid: a power law or constant with an established "
        "limit, dashed: the logarithmic trend where none is), the rate-zero limit drawn at the "
-       "left edge where established, and FIRE on the same disks as a grey band of mean ± "
-       "standard deviation. Data: `rate.dat`; script: `rate.gp`.\n\n";
+       "left edge where established, and FIRE on the same " +
+       std::string(particles) +
+       " as a grey band of mean ± standard deviation. Data: `rate.dat`; script: `rate.gp`.\n\n";
 
   s += "## Per transition and regime\n\n";
   for (const ConvergenceLine& l : a.lines)
@@ -354,7 +358,7 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
 
   s += fmt::format(
       "## Method\n\n"
-      "- Every seed gives the same initial disks to every run, so DEM at every rate and FIRE "
+      "- Every seed gives the same initial {} to every run, so DEM at every rate and FIRE "
       "start from one configuration per seed.\n"
       "- DEM minus FIRE is paired by seed: the mean of the per-seed differences at the slowest "
       "rate, with their standard error (the DEM phi_J resolution {:g} and FIRE's {:g} are "
@@ -378,7 +382,7 @@ std::string report_md(const std::string& record, const ConvergenceStudy& study,
       "- With few rates the power law has few degrees of freedom (three rates fix its three "
       "parameters exactly, so nothing tests the model; four leave one). An established limit "
       "is the data's best extrapolation, not a proof of convergence.\n\n",
-      study.dem_resolution, study.fire_resolution, opt.tolerance, opt.fit.p_value,
+      particles, study.dem_resolution, study.fire_resolution, opt.tolerance, opt.fit.p_value,
       opt.fit.min_exponent, opt.fit.max_exponent, opt.fit.max_limit_error,
       opt.fit.max_extrapolation_steps);
   s += fmt::format("## Files\n\n- `{}`: every run (parameters, traces, states), the table, the "

@@ -161,12 +161,15 @@ std::vector<CountTrend> count_trends(const std::vector<ConvergenceRun>& runs,
   return out;
 }
 
-std::string count_trends_markdown(const std::vector<CountTrend>& trends) {
-  std::string s = "## How often DEM finds two transitions, against the rate\n\n"
-                  "The fraction of seeds with two transitions at each rate (± its binomial "
-                  "error, sqrt(p (1 - p) / n) at p = (k + 1) / (n + 2)), the seeds whose count "
-                  "differs from FIRE's on the same disks (DEM's way : FIRE's way) with the exact "
-                  "sign test, and the weighted straight line in log10(rate).\n\n";
+std::string count_trends_markdown(const std::vector<CountTrend>& trends,
+                                  const std::string& particles) {
+  std::string s = fmt::format(
+      "## How often DEM finds two transitions, against the rate\n\n"
+      "The fraction of seeds with two transitions at each rate (± its binomial error, sqrt(p (1 "
+      "- p) / n) at p = (k + 1) / (n + 2)), the seeds whose count differs from FIRE's on the "
+      "same {} (DEM's way : FIRE's way) with the exact sign test, and the weighted straight "
+      "line in log10(rate).\n\n",
+      particles);
   for (const CountTrend& t : trends) {
     s += fmt::format("### {} damping\n\n| eps_dot t_c | two transitions | fraction | differing "
                      "seeds (DEM : FIRE) | sign test p |\n| --- | --- | --- | --- | --- |\n",

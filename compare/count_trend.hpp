@@ -48,8 +48,10 @@ struct CountTrend {
 std::vector<CountTrend> count_trends(const std::vector<ConvergenceRun>& runs,
                                      const std::vector<std::string>& regimes);
 
-// The report.md section and the terminal lines.
-std::string count_trends_markdown(const std::vector<CountTrend>& trends);
+// The report.md section (`particles`: what the packings are, "disks" or "spheres") and the
+// terminal lines.
+std::string count_trends_markdown(const std::vector<CountTrend>& trends,
+                                  const std::string& particles = "disks");
 std::vector<std::string> count_trend_lines(const std::vector<CountTrend>& trends);
 
 } // namespace bijam

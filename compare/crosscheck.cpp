@@ -1,5 +1,6 @@
 #include "compare/crosscheck.hpp"
 
+#include "packing/dimension.hpp"
 #include "packing/error.hpp"
 
 #include <algorithm>
@@ -141,12 +142,24 @@ double magnitude(const Difference& d) {
 
 } // namespace
 
+void check_same_dimension(const CrosscheckSide& a, const CrosscheckSide& b) {
+  if (a.dimension == b.dimension)
+    return;
+  auto what = [](const CrosscheckSide& s) {
+    return fmt::format("{}D runs ({})", s.dimension, particle_noun(s.dimension));
+  };
+  throw InputError(fmt::format("{} holds {} but {} holds {}: only files of one dimension can be "
+                               "compared",
+                               a.source, what(a), b.source, what(b)));
+}
+
 CrosscheckSide pooled_side(const std::vector<CrosscheckSide>& parts) {
   if (parts.empty())
     throw InputError("no result file given");
   CrosscheckSide out = parts.front();
   std::map<std::tuple<double, double, std::size_t, std::uint64_t>, std::string> seen;
   for (const CrosscheckSide& part : parts) {
+    check_same_dimension(parts.front(), part);
     if (&part != &parts.front()) {
       out.source += " + " + part.source;
       out.runs.insert(out.runs.end(), part.runs.begin(), part.runs.end());
@@ -168,6 +181,7 @@ CrosscheckSide pooled_side(const std::vector<CrosscheckSide>& parts) {
 }
 
 Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b) {
+  check_same_dimension(a, b);
   const std::vector<Group> ga = points_of(a), gb = points_of(b);
   Crosscheck c;
   std::vector<char> matched_b(gb.size(), 0);

@@ -37,6 +37,9 @@ struct CrosscheckSide {
   // Its role, for the equivalence map's order check: "fire" or "dem", and for DEM the damping
   // regime ("paper" or "overdamped"); empty where the file does not say.
   std::string backend, damping;
+  // Of its packings: 2 disks, 3 spheres. Grid points match on (delta, X_S, N) alone, which a
+  // file of disks and one of spheres share without being comparable.
+  int dimension = 2;
 };
 
 // One side at one grid point.
@@ -84,11 +87,17 @@ struct Crosscheck {
 
 // One side from several files of the same kind (more seeds of the same grid, run
 // later): their runs together, the sources joined with " + ". Throws InputError if
-// two files hold the same packing (grid point, N and seed).
+// two files hold the same packing (grid point, N and seed) or packings of different
+// dimensions.
 CrosscheckSide pooled_side(const std::vector<CrosscheckSide>& parts);
 
+// Throws InputError, naming both files and both dimensions, unless a and b are of one
+// dimension.
+void check_same_dimension(const CrosscheckSide& a, const CrosscheckSide& b);
+
 // Matches the grid points (delta, X_S requested, N) of the two sides and compares them.
-// Throws InputError if they have no point in common.
+// Throws InputError if they are of different dimensions (check_same_dimension) or have no
+// point in common.
 Crosscheck crosscheck(const CrosscheckSide& a, const CrosscheckSide& b);
 
 } // namespace bijam

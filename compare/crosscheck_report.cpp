@@ -4,6 +4,7 @@
 #include "figures/figure_style.hpp"
 #include "figures/render.hpp"
 #include "figures/report_folder.hpp"
+#include "packing/dimension.hpp"
 #include "packing/version.hpp"
 
 #include <algorithm>
@@ -40,6 +41,13 @@ std::string counts_cell(const CrosscheckPoint& p) {
 
 std::string side_name(const CrosscheckSide& s) {
   return fs::path(s.source).filename().string();
+}
+
+// The side's label, led by what its packings are where they are not the disks of 2D.
+std::string described(const CrosscheckSide& s) {
+  return s.dimension == 2
+             ? s.label
+             : fmt::format("{}D {}, {}", s.dimension, particle_noun(s.dimension), s.label);
 }
 
 // Text inside a gnuplot single-quoted string: a quote is doubled.
@@ -168,8 +176,8 @@ Figure figure_of(const CrosscheckSide& a, const CrosscheckSide& b, const Crossch
                   "{}{}"
                   "unset multiplot\n",
                   dat(xlo - pad), dat(xhi + pad), dat(dlo), dat(dhi), two ? 2 : 1,
-                  quoted_text(side_name(a)), quoted_text(a.label), quoted_text(side_name(b)),
-                  quoted_text(b.label), panel(1), two ? panel(2) : "");
+                  quoted_text(side_name(a)), quoted_text(described(a)), quoted_text(side_name(b)),
+                  quoted_text(described(b)), panel(1), two ? panel(2) : "");
   return f;
 }
 
@@ -180,7 +188,7 @@ std::string side_line(const char* tag, const CrosscheckSide& s) {
   for (const CrosscheckRun& r : s.runs)
     failed += !r.finished;
   return fmt::format("- **{}** = `{}`: a {} file, {}; {} run(s), {} failed\n", tag, s.source,
-                     s.kind, s.label, s.runs.size(), failed);
+                     s.kind, described(s), s.runs.size(), failed);
 }
 
 std::string unshared_text(const Crosscheck& c) {
@@ -222,8 +230,9 @@ std::string report_md(const CrosscheckSide& a, const CrosscheckSide& b, const Cr
   s += "## Method\n\n"
        "- Grid points are matched on (delta, X_S requested, N); a composition given as f_n "
        "is converted to X_S first.\n"
-       "- Where both files finished the same seeds, the seeds are the same initial disks: the "
-       "difference is the mean of the per-seed differences and its error their standard "
+       "- Where both files finished the same seeds, the seeds are the same initial " +
+       std::string(particle_noun(a.dimension)) +
+       ": the difference is the mean of the per-seed differences and its error their standard "
        "error (none with one seed). Otherwise the difference of the means, with the error "
        "from both standard deviations (a side with one run borrows the other side's).\n"
        "- phi_J2 is averaged over the runs that found a second transition. Transition counts "
@@ -256,8 +265,8 @@ std::vector<std::string> crosscheck_summary(const CrosscheckSide& a, const Cross
   std::vector<std::string> lines;
   lines.push_back(fmt::format("A = {} ({}), B = {} ({}): {} common grid point(s), {} only in A, "
                               "{} only in B",
-                              a.source, a.label, b.source, b.label, c.points.size(), c.only_a,
-                              c.only_b));
+                              a.source, described(a), b.source, described(b), c.points.size(),
+                              c.only_a, c.only_b));
   lines.push_back(summary_line(a, b, c) + unshared_text(c));
   lines.push_back("worst points (delta, X_S, N: dphi_J1, dphi_J2, two transitions A / B):");
   for (std::size_t k = 0; k < c.points.size() && k < worst; ++k) {

@@ -4,6 +4,7 @@
 #include "figures/number_text.hpp"
 #include "figures/render.hpp"
 #include "figures/report_folder.hpp"
+#include "packing/dimension.hpp"
 #include "packing/version.hpp"
 
 #include <cmath>
@@ -130,7 +131,10 @@ std::string source_line(const char* tag, const CrosscheckSide* s) {
   std::string names;
   for (const std::string& p : paths)
     names += (names.empty() ? "`" : " + `") + (clash ? p : fs::path(p).filename().string()) + "`";
-  return fmt::format("- {}: {} ({}, {} runs)\n", tag, names, s->label, s->runs.size());
+  return fmt::format("- {}: {} ({}, {} runs{})\n", tag, names, s->label, s->runs.size(),
+                     s->dimension == 2
+                         ? ""
+                         : fmt::format(" of {}D {}", s->dimension, particle_noun(s->dimension)));
 }
 
 std::string data_file(const Equivalence& e) {
@@ -203,12 +207,15 @@ Figure maps_figure(const Equivalence& e, FigureFormat format) {
 
 std::string report_md(const EquivalenceSources& src, const Equivalence& e, FigureFormat format) {
   const EquivalenceOptions& o = e.options;
+  // The sides are of one dimension (crosscheck refuses others).
+  const std::string particles = particle_noun(src.fire ? src.fire->dimension : 2);
+  const std::string particle = particles.substr(0, particles.size() - 1);
   std::string s = std::string(equivalence_report_marker) + "\n";
   s += "# Slow DEM against energy minimisation: the equivalence map\n\n";
-  s += fmt::format("Written by bijam {}. Same seed = same initial disks in every file; "
+  s += fmt::format("Written by bijam {}. Same seed = same initial {} in every file; "
                    "differences are DEM - FIRE, the mean of the per-seed differences ± its "
                    "standard error.\n\n",
-                   version);
+                   version, particles);
   s += source_line("FIRE (reference)", src.fire);
   s += source_line("DEM, overdamped", src.overdamped);
   s += source_line("DEM, paper damping", src.paper);
@@ -248,12 +255,13 @@ std::string report_md(const EquivalenceSources& src, const Equivalence& e, Figur
       "\n## Method\n\n"
       "Both backends locate the transitions with the same code (backbone/transitions): "
       "phi_J1 is the lowest phi of the decompression branch whose rigid cluster holds at least "
-      "--min-nl of the large disks (default 0.5, the midpoint of the n_L jump) "
-      "and whose mechanical signal (FIRE: minimised energy per disk; DEM: pressure) is above "
+      "--min-nl of the large {} (default 0.5, the midpoint of the n_L jump) "
+      "and whose mechanical signal (FIRE: minimised energy per {}; DEM: pressure) is above "
       "its threshold; phi_J2 where n_S reaches n_S*. FIRE brackets phi_J1 to its "
       "--j1-resolution by bisection; DEM resolves it to its sample spacing. A point's "
       "transition counts agree {}; phi_J1 agrees when |DEM - FIRE| <= {} or <= {} standard "
       "errors of the paired difference{}.\n",
+      particles, particle,
       o.count_rule == CountRule::SignTest
           ? fmt::format(
                 "(--count-rule sign-test) unless the seeds whose counts differ are "
