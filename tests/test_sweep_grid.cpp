@@ -54,6 +54,38 @@ TEST_CASE("the paper's preset is the paper's grid", "[sweeps]") {
   CHECK(grid_tasks(q).size() > 4);
 }
 
+// Issue 26's 3D corner: delta 0.1-0.4 x X_S 0.05-0.4, N >= 5000 spheres, both backends on the
+// same tasks (so each seed's DEM run starts from its FIRE run's spheres), at least 2 seeds.
+TEST_CASE("the 3D corner presets are spheres on the issue's corner, the same tasks for both "
+          "backends",
+          "[sweeps]") {
+  const Grid fire = load_grid(std::string(BIJAM_SOURCE_DIR) + "/sweeps/sphere-fire-corner.toml");
+  const Grid dem = load_grid(std::string(BIJAM_SOURCE_DIR) + "/sweeps/sphere-dem-corner.toml");
+  CHECK(fire.backend == "fire");
+  CHECK(dem.backend == "dem");
+  for (const Grid* g : {&fire, &dem}) {
+    CHECK(g->n >= 5000);
+    CHECK(g->seeds.size() >= 2);
+    CHECK(g->composition_key == "xs");
+    CHECK(g->deltas.front() == 0.1);
+    CHECK(g->deltas.back() == 0.4);
+    CHECK(g->compositions.front() == Approx(0.05));
+    CHECK(g->compositions.back() == Approx(0.4));
+    const auto dimension = std::find(g->options.begin(), g->options.end(),
+                                     std::pair<std::string, std::string>{"dimension", "3"});
+    CHECK(dimension != g->options.end());
+  }
+  const auto fire_tasks = grid_tasks(fire);
+  const auto dem_tasks = grid_tasks(dem);
+  REQUIRE(fire_tasks.size() == dem_tasks.size());
+  CHECK(fire_tasks.size() == 7 * 8 * 2);
+  for (std::size_t k = 0; k < fire_tasks.size(); ++k) {
+    CHECK(fire_tasks[k].delta == dem_tasks[k].delta);
+    CHECK(fire_tasks[k].composition == dem_tasks[k].composition);
+    CHECK(fire_tasks[k].seed == dem_tasks[k].seed);
+  }
+}
+
 TEST_CASE("bad grid files are refused with a line naming the problem", "[sweeps]") {
   auto message = [](const std::string& text) {
     try {
