@@ -28,33 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The dimension of a file read_side reads, which the side does not carry: a run file's from its
-// composition; a sweep's from its grid's [options] (its table has no dimension column), or from
-// a stored run where the grid text cannot be parsed.
-int result_file_dimension(const std::string& path) {
-  if (!is_sweep_file(path))
-    return read_run_file(path).composition.dimension;
-  const SweepContents c = read_sweep_file(path);
-  try {
-    const Grid grid = parse_grid(c.header.grid_text, c.header.grid_path);
-    int d = 2;
-    for (const auto& [key, value] : grid.options)
-      if (key == "dimension")
-        d = value == "3" ? 3 : 2;
-    return d;
-  } catch (const InputError&) {
-  }
-  for (const TableRow& r : c.rows)
-    if (r.status != "failed") {
-      try {
-        return read_sweep_run(path, r.task).composition.dimension;
-      } catch (const NoStoredRun&) {
-      }
-      break;
-    }
-  return 2;
-}
-
 } // namespace
 
 CompareCommand::CompareCommand(CLI::App& parent) {
@@ -82,9 +55,7 @@ int CompareCommand::execute() const {
   const FigureFormat format = figure_format_option(format_);
   const fs::path folder = check_report_folder(output_, crosscheck_report_marker, force_);
   CrosscheckSide a = read_side(a_);
-  a.dimension = result_file_dimension(a_);
   CrosscheckSide b = read_side(b_);
-  b.dimension = result_file_dimension(b_);
   const Crosscheck c = crosscheck(a, b);
   if (c.compared_j1 == 0)
     throw InputError(fmt::format("nothing to compare: {} and {} share {} grid point(s), but at "

@@ -8,46 +8,12 @@
 #include "compare/equivalence_report.hpp"
 #include "figures/render.hpp"
 #include "figures/report_folder.hpp"
-#include "io/run_record.hpp"
 #include "packing/error.hpp"
-#include "sweeps/grid.hpp"
-#include "sweeps/sweep_file.hpp"
 
 #include <fmt/format.h>
 #include <iostream>
 
 namespace bijam::app {
-
-namespace {
-
-// The dimension of a file read_side reads, which the side does not carry: a run file's from its
-// composition; a sweep's from its grid's [options] (its table has no dimension column), or from
-// a stored run where the grid text cannot be parsed.
-int result_file_dimension(const std::string& path) {
-  if (!is_sweep_file(path))
-    return read_run_file(path).composition.dimension;
-  const SweepContents c = read_sweep_file(path);
-  try {
-    const Grid grid = parse_grid(c.header.grid_text, c.header.grid_path);
-    int d = 2;
-    for (const auto& [key, value] : grid.options)
-      if (key == "dimension")
-        d = value == "3" ? 3 : 2;
-    return d;
-  } catch (const InputError&) {
-  }
-  for (const TableRow& r : c.rows)
-    if (r.status != "failed") {
-      try {
-        return read_sweep_run(path, r.task).composition.dimension;
-      } catch (const NoStoredRun&) {
-      }
-      break;
-    }
-  return 2;
-}
-
-} // namespace
 
 EquivalenceCommand::EquivalenceCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
@@ -113,7 +79,6 @@ int EquivalenceCommand::execute() const {
     std::vector<CrosscheckSide> parts;
     for (const std::string& path : paths) {
       parts.push_back(read_side(path));
-      parts.back().dimension = result_file_dimension(path);
     }
     return pooled_side(parts);
   };

@@ -54,6 +54,28 @@ std::string with_options(std::string label,
   return label;
 }
 
+// A sweep's dimension: its grid's [options] (its table has no dimension column), or, where the
+// grid text cannot be parsed, its first stored run's.
+int sweep_dimension(const std::string& path, const SweepContents& c) {
+  try {
+    const Grid grid = parse_grid(c.header.grid_text, c.header.grid_path);
+    for (const auto& [key, value] : grid.options)
+      if (key == "dimension")
+        return value == "3" ? 3 : 2;
+    return 2;
+  } catch (const InputError&) {
+  }
+  for (const TableRow& r : c.rows)
+    if (r.status != "failed") {
+      try {
+        return read_sweep_run(path, r.task).composition.dimension;
+      } catch (const NoStoredRun&) {
+      }
+      break;
+    }
+  return 2;
+}
+
 } // namespace
 
 CrosscheckSide read_side(const std::string& path) {
@@ -73,6 +95,7 @@ CrosscheckSide read_side(const std::string& path) {
         contact = r.text("contact");
     s.label = fmt::format("{}{}{}", c.header.backend, contact.empty() ? "" : ", ", contact);
     s.backend = c.header.backend;
+    s.dimension = sweep_dimension(path, c);
     try {
       const Grid grid = parse_grid(c.header.grid_text, c.header.grid_path);
       s.label = with_options(s.label, grid.options);
@@ -93,6 +116,7 @@ CrosscheckSide read_side(const std::string& path) {
                                  path));
   const RunResult run = read_run_file(path);
   s.kind = "run";
+  s.dimension = run.composition.dimension;
   s.runs.push_back(run_of(row_from_result(Task{}, run)));
   s.label = fmt::format("{}, {}", run.backend, run.contact);
   s.backend = run.backend;
