@@ -10,6 +10,7 @@
 #include "io/run_record.hpp"
 #include "packing/composition.hpp"
 #include "packing/contact_law.hpp"
+#include "tests/cli_support.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -22,25 +23,10 @@
 #include <vector>
 
 using namespace bijam;
+using bijam::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("bijam_test_units_3d_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 // Every `units` and `description` attribute of the file, by the path of what carries it
 // ("/traces/decompression/P/units"), as h5dump reads them (unwrapped: -w 0).
@@ -171,7 +157,7 @@ TEST_CASE("units of parameters and summary keys follow the physics in 3D",
 }
 
 TEST_CASE("a 3D run file and its analysis are described in 3D words", "[units][three_dimensions]") {
-  TempDir dir;
+  const TempDir dir("units_3d");
   const RunResult r = small_run(3);
   REQUIRE(r.state_j1);
   write_run_file(dir.file("run.h5"), r);
@@ -215,7 +201,7 @@ TEST_CASE("a 3D run file and its analysis are described in 3D words", "[units][t
 
 TEST_CASE("a 2D run file and its analysis keep the words they had before 3D",
           "[units][three_dimensions]") {
-  TempDir dir;
+  const TempDir dir("units_3d");
   const RunResult r = small_run(2);
   REQUIRE(r.state_j1);
   write_run_file(dir.file("run.h5"), r);
