@@ -104,7 +104,7 @@ AnalyseCommand::AnalyseCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
       "analyse",
       "Analyse a packing you already have: contacts, Z, rattlers, the backbone under both "
-      "rules with its classes, n_L and n_S (of each species and of all disks), the virial "
+      "rules with its classes, n_L and n_S (of each species and of all particles), the virial "
       "pressure and Maxwell's isostaticity count; nothing is moved unless --minimise.");
   command_
       ->add_option("input", input_,
@@ -122,11 +122,12 @@ AnalyseCommand::AnalyseCommand(CLI::App& parent) {
   command_
       ->add_option("--backbone", rule_,
                    "rule of the stored class and the first column: pruned (the rigid "
-                   "cluster, k = 3 core) or paper (Z >= 4); both are always measured")
+                   "cluster, k = 3 core for disks, k = 4 for spheres) or paper (Z >= 4 for "
+                   "disks, Z >= 5 for spheres); both are always measured")
       ->capture_default_str();
   command_
       ->add_option("--energy-threshold", energy_threshold_,
-                   "energy per disk above which the state counts as rigid (jammed), > 0")
+                   "energy per particle above which the state counts as rigid (jammed), > 0")
       ->capture_default_str();
   command_->add_flag("--minimise", minimise_,
                      "relax the packing at fixed box first (the FIRE backend's minimisation) and "

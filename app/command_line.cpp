@@ -76,7 +76,9 @@ int execute_chosen(const std::vector<std::unique_ptr<Command>>& built,
 } // namespace
 
 int run_command_line(int argc, const char* const* argv, std::span<const CommandFactory> commands) {
-  CLI::App app("bijam: both jamming transitions of 2D bidisperse disk packings", "bijam");
+  CLI::App app(
+      "bijam: both jamming transitions of bidisperse packings, disks in 2D and spheres in 3D",
+      "bijam");
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
   app.footer("Run 'bijam <command> --help' for a command's options. Exit status: 0 done, 1 "

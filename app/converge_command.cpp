@@ -342,9 +342,10 @@ void print_convergence(bool json, const std::string& output, const fs::path& fol
 
 ConvergeCommand::ConvergeCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
-      "converge", "Strain-rate convergence: DEM at several rates (in one or both damping "
-                  "regimes) and FIRE, per seed on the same initial disks; fits phi_J(rate) "
-                  "towards a rate-zero limit and states DEM against FIRE per transition.");
+      "converge",
+      "Strain-rate convergence: DEM at several rates (in one or both damping "
+      "regimes) and FIRE, per seed on the same initial disks (spheres in 3D); fits phi_J(rate) "
+      "towards a rate-zero limit and states DEM against FIRE per transition.");
   command_->allow_extras();
   command_->add_option("--seeds", seeds_, "seeds as numbers and ranges, e.g. 1-3 or 1,4,7-9")
       ->capture_default_str();

@@ -2,8 +2,10 @@
 
 #include "app/figure_format_option.hpp"
 #include "app/output_rule.hpp"
+#include "backbone/contact_network.hpp"
 #include "diagram/diagram_report.hpp"
 #include "io/hdf5_file.hpp"
+#include "packing/dimension.hpp"
 #include "packing/error.hpp"
 #include "sweeps/grid.hpp"
 #include "sweeps/sweep_file.hpp"
@@ -54,13 +56,33 @@ DiagramCommand::DiagramCommand(CLI::App& parent) {
 
 namespace {
 
-// The rows of every input, refusing a packing (backend, N, point, seed) given twice.
+// A sweep's dimension: its grid's [options] say what every run was asked to be; a grid that
+// cannot be read back leaves the table's own column (3D tables only) to say it.
+int sweep_dimension(const SweepContents& c) {
+  try {
+    for (const auto& [key, value] : parse_grid(c.header.grid_text, c.header.grid_path).options)
+      if (key == "dimension")
+        return value == "3" ? 3 : 2;
+  } catch (const InputError&) {
+    return table_dimension(c.rows);
+  }
+  return table_dimension(c.rows);
+}
+
+// The rows of every input, refusing a packing (backend, N, point, seed) given twice and
+// sweeps of disks beside sweeps of spheres, whose phi_J no one surface can hold.
 std::vector<TableRow> pooled_rows(const std::vector<std::string>& inputs,
                                   std::vector<SweepContents>& contents) {
   std::vector<TableRow> rows;
   std::set<std::tuple<std::string, double, double, double, std::uint64_t>> seen;
   for (const std::string& path : inputs) {
     contents.push_back(read_sweep_file(path));
+    if (const int d = sweep_dimension(contents.back()), d0 = sweep_dimension(contents.front());
+        d != d0)
+      throw InputError(fmt::format("diagram: {} holds {}D runs ({}) but {} holds {}D runs ({}): "
+                                   "only sweeps of one dimension can be pooled",
+                                   inputs.front(), d0, particle_noun(d0), path, d,
+                                   particle_noun(d)));
     if (!contents.back().header.gathered)
       std::cerr << fmt::format("diagram: note: {} is the running table of a sweep that did not "
                                "finish (its runs were never gathered: bijam sweep GRID -o {} "
@@ -138,14 +160,14 @@ int DiagramCommand::execute() const {
   in.header = contents.front().header;
   in.rows = rows.size();
   in.points = average_over_realisations(rows);
+  in.dimension = sweep_dimension(contents.front());
   try {
     const Grid grid = parse_grid(in.header.grid_text, in.header.grid_path);
     in.axis = grid.composition_key == "fn" ? CompositionAxis::Fn : CompositionAxis::Xs;
     for (const auto& [key, value] : grid.options)
       if (key == "backbone" && value == "paper")
-        in.backbone = "backbone (Z >= 4)";
-      else if (key == "dimension" && value == "3")
-        in.dimension = 3;
+        // The paper's classes at the sweep's dimension: Z >= 4 for disks, Z >= 5 for spheres.
+        in.backbone = fmt::format("backbone (Z >= {})", paper_min_contacts(in.dimension));
   } catch (const InputError&) {
     in.axis = infer_axis(in.points);
   }

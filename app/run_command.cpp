@@ -103,12 +103,13 @@ RunOptions::RunOptions(CLI::App& cmd) {
   delta_opt_ = cmd.add_option("--delta", delta_, "size ratio r_S / r_L, in (0, 1]; required")
                    ->group(composition);
   xs_opt_ = cmd.add_option("--xs", xs_,
-                           "small-disk area fraction X_S = N_S delta^2 / (N_L + N_S delta^2), in "
-                           "[0, 1]; give exactly one of --xs, --fn")
+                           "small-particle area fraction X_S = N_S delta^2 / (N_L + N_S delta^2) "
+                           "(volume fraction, delta^3, for spheres), in [0, 1]; give exactly one "
+                           "of --xs, --fn")
                 ->group(composition);
-  fn_opt_ = cmd.add_option("--fn", fn_, "small-disk number fraction f_n = N_S / N, in [0, 1]")
+  fn_opt_ = cmd.add_option("--fn", fn_, "small-particle number fraction f_n = N_S / N, in [0, 1]")
                 ->group(composition);
-  n_opt_ = cmd.add_option("-N", n_, "number of disks, at least 2")
+  n_opt_ = cmd.add_option("-N", n_, "number of disks (spheres in 3D), at least 2")
                ->capture_default_str()
                ->group(composition);
   init_opt_ = cmd.add_option("--init", init_,
@@ -150,7 +151,8 @@ RunOptions::RunOptions(CLI::App& cmd) {
 
   cmd.add_option(
          "--backbone", backbone_,
-         "backbone rule: pruned (iterative removal of Z < 3, the rigid cluster) or paper (Z >= 4)")
+         "backbone rule: pruned (iterative removal of Z < 3 for disks, Z < 4 for spheres: the "
+         "rigid cluster) or paper (Z >= 4 for disks, Z >= 5 for spheres)")
       ->capture_default_str()
       ->group(analysis);
   cmd.add_option("--ns-threshold", rq.locator.ns_threshold,
@@ -176,8 +178,8 @@ RunOptions::RunOptions(CLI::App& cmd) {
       ->capture_default_str()
       ->group(analysis);
   cmd.add_option("--min-nl", rq.locator.min_nl,
-                 "rigid only when at least this fraction of the large disks is in the "
-                 "backbone (the midpoint of the n_L jump; small disks without large ones), "
+                 "rigid only when at least this fraction of the large particles is in the "
+                 "backbone (the midpoint of the n_L jump; small ones without large ones), "
                  "in [0, 1]")
       ->capture_default_str()
       ->group(analysis);

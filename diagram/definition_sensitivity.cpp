@@ -19,6 +19,7 @@ DefinitionOutcome outcome_of(const std::vector<RunResult>& runs, CompositionAxis
   DefinitionOutcome o;
   o.rule = rule;
   o.of_all = of_all;
+  o.dimension = runs.empty() ? 2 : runs.front().composition.dimension;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   o.max_delta_two = o.max_xs_two = nan;
   ReanalysisChoice choice;
@@ -53,11 +54,17 @@ DefinitionOutcome outcome_of(const std::vector<RunResult>& runs, CompositionAxis
       o.max_xs_two = std::isnan(o.max_xs_two) ? p.xs : std::max(o.max_xs_two, p.xs);
     }
   try {
-    o.emerging = find_emerging_point(arrange_grid(points, axis));
+    o.emerging = find_emerging_point(arrange_grid(points, axis, o.dimension));
   } catch (const InputError&) {
     // A grid too small for a diagram still has its counts.
   }
   return o;
+}
+
+// The paper rule's name at the runs' dimension: its classes are those of d + 2 contacts.
+std::string rule_label(const DefinitionOutcome& o) {
+  return o.rule == BackboneRule::Paper ? fmt::format("Z >= {}", paper_min_contacts(o.dimension))
+                                       : std::string("pruned");
 }
 
 } // namespace
@@ -72,23 +79,26 @@ std::vector<DefinitionOutcome> definition_sensitivity(const std::vector<RunResul
 }
 
 std::string definition_name(const DefinitionOutcome& o) {
-  return fmt::format("{}, {}", o.rule == BackboneRule::Paper ? "Z >= 4" : "pruned",
-                     o.of_all ? "N_S^c / N" : "N_S^c / N_S");
+  return fmt::format("{}, {}", rule_label(o), o.of_all ? "N_S^c / N" : "N_S^c / N_S");
 }
 
 std::string definition_sensitivity_markdown(const std::vector<DefinitionOutcome>& outcomes) {
+  const bool spheres = !outcomes.empty() && outcomes.front().dimension == 3;
   std::string s = "### Definition sensitivity of the second transition\n\n"
                   "The same stored runs, their transitions re-located (`bijam reanalyse`) under "
                   "each backbone rule and n_S normalisation; phi_J2 then has the resolution of "
-                  "the stored points. The paper: two transitions for delta <~ 0.25 and X_S <~ "
-                  "0.21, emerging point (X_S*, delta*) = (0.21, 0.25).\n\n"
-                  "| backbone | n_S | runs with two transitions | grid points with two (of) | "
-                  "largest delta, X_S with two | emerging point (X_S*, delta*) |\n"
-                  "| --- | --- | --- | --- | --- | --- |\n";
+                  "the stored points. The paper";
+  if (spheres)
+    s += fmt::format(" (on disks; these runs are of spheres, whose backbone rules are the "
+                     "pruned k = {} core and Z >= {})",
+                     pruned_min_contacts(3), paper_min_contacts(3));
+  s += ": two transitions for delta <~ 0.25 and X_S <~ 0.21, emerging point (X_S*, delta*) = "
+       "(0.21, 0.25).\n\n"
+       "| backbone | n_S | runs with two transitions | grid points with two (of) | "
+       "largest delta, X_S with two | emerging point (X_S*, delta*) |\n"
+       "| --- | --- | --- | --- | --- | --- |\n";
   for (const DefinitionOutcome& o : outcomes) {
-    const std::string name =
-        fmt::format("{}{}", o.rule == BackboneRule::Paper ? "Z >= 4" : "pruned",
-                    o.is_default ? " (the runs')" : "");
+    const std::string name = fmt::format("{}{}", rule_label(o), o.is_default ? " (the runs')" : "");
     const std::string norm = o.of_all ? "N_S^c / N" : "N_S^c / N_S";
     if (!o.error.empty()) {
       s += fmt::format("| {} | {} | – | – | – | not applicable: {} |\n", name, norm, o.error);

@@ -46,13 +46,16 @@ double std_or_nan(const PointAverage::Stat& s) {
   return s.count ? s.std : nan;
 }
 
-double ns_over_nl(double xs, double delta) {
-  return xs < 1.0 ? xs / ((1.0 - xs) * delta * delta) : nan;
+double ns_over_nl(double xs, double delta, int dimension) {
+  // delta^d multiplied in one factor at a time, so that a 2D value has its old last bits.
+  const double share =
+      dimension == 3 ? (1.0 - xs) * delta * delta * delta : (1.0 - xs) * delta * delta;
+  return xs < 1.0 ? xs / share : nan;
 }
 
 DiagramAnalysis analyse(const DiagramInput& in, const DiagramOptions& opt) {
   DiagramAnalysis a;
-  a.grid = arrange_grid(in.points, in.axis);
+  a.grid = arrange_grid(in.points, in.axis, in.dimension);
   const DiagramGrid& g = a.grid;
   const std::size_t res = std::max<std::size_t>(opt.resolution, 21);
 

@@ -42,7 +42,7 @@ double mean_or_nan(const PointAverage::Stat& s);
 // (they have no residual); NaN where no run finished.
 double residual_dn_s(const PointAverage& p);
 double std_or_nan(const PointAverage::Stat& s);
-// N_S / N_L at (X_S, delta); NaN at X_S = 1.
-double ns_over_nl(double xs, double delta);
+// N_S / N_L at (X_S, delta) of disks (2) or spheres (3); NaN at X_S = 1.
+double ns_over_nl(double xs, double delta, int dimension = 2);
 
 } // namespace bijam::diagram

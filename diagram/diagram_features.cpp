@@ -49,18 +49,19 @@ const PointAverage* DiagramGrid::at(std::size_t i, std::size_t j) const {
 }
 
 double DiagramGrid::xs(double delta_value, double c) const {
-  return axis == CompositionAxis::Xs ? c : xs_from_fn(c, delta_value);
+  return axis == CompositionAxis::Xs ? c : xs_from_fn(c, delta_value, dimension);
 }
 
 double DiagramGrid::fn(double delta_value, double c) const {
-  return axis == CompositionAxis::Fn ? c : fn_from_xs(c, delta_value);
+  return axis == CompositionAxis::Fn ? c : fn_from_xs(c, delta_value, dimension);
 }
 
-DiagramGrid arrange_grid(std::vector<PointAverage> points, CompositionAxis axis) {
+DiagramGrid arrange_grid(std::vector<PointAverage> points, CompositionAxis axis, int dimension) {
   if (points.empty())
     throw InputError("the sweep has no grid points");
   DiagramGrid g;
   g.axis = axis;
+  g.dimension = dimension;
   const PointAverage* ref = nullptr;
   std::vector<double> deltas, compositions;
   for (const PointAverage& p : points) {

@@ -10,7 +10,8 @@
 
 namespace bijam {
 
-// The composition a grid was laid out in: X_S (area fraction) or f_n (number fraction).
+// The composition a grid was laid out in: X_S (area fraction, volume for spheres) or f_n
+// (number fraction).
 enum class CompositionAxis { Xs, Fn };
 
 // A sweep's grid averages on their (delta, composition) nodes. Node (i, j) is
@@ -18,6 +19,7 @@ enum class CompositionAxis { Xs, Fn };
 // the grid has no such point.
 struct DiagramGrid {
   CompositionAxis axis = CompositionAxis::Xs;
+  int dimension = 2; // 3 for spheres: X_S and f_n then convert through delta^3
   std::vector<double> delta, composition;
   std::vector<PointAverage> points;
   std::vector<long> node;
@@ -34,7 +36,7 @@ struct DiagramGrid {
 // The failed runs of a grid point, which carry no contact law and so average into a
 // group of their own, are merged into its finished ones. Throws InputError for mixed
 // backends, laws or N, a point given twice, or fewer than two size ratios or compositions.
-DiagramGrid arrange_grid(std::vector<PointAverage> points, CompositionAxis axis);
+DiagramGrid arrange_grid(std::vector<PointAverage> points, CompositionAxis axis, int dimension = 2);
 
 // The axis a sweep's grid was laid out in, from its points alone (for a grid file that
 // cannot be read back): the requested composition of a finished point matches its
@@ -95,10 +97,12 @@ Extremum global_maximum(const GridValues& lattice, const std::vector<char>& excl
 // marked GridEdge), sorted by y.
 std::vector<Extremum> minima_along_y(const Surface& s, double x, std::size_t samples = 401);
 
-// Furnas' 2D limits for delta -> 0: large disks alone jam, the small ones filling their
-// voids (phi_mono / (1 - X_S)), and small disks jam around a few large ones
+// Furnas' limits for delta -> 0: large particles alone jam, the small ones filling their
+// voids (phi_mono / (1 - X_S)), and small ones jam around a few large ones
 // (phi_mono / (phi_mono + (1 - phi_mono) X_S)). They cross at X_S* = (1 - phi_mono) /
-// (2 - phi_mono).
+// (2 - phi_mono). In X_S, the small particles' share of the particles' area (2D) or volume
+// (3D), the model holds in either dimension: only phi_mono, that of disks or of spheres,
+// carries the dimension (Furnas' own model was of spheres).
 double furnas_large_limit(double xs, double phi_mono);
 double furnas_small_limit(double xs, double phi_mono);
 double furnas_crossing(double phi_mono);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <string_view>
+#include <utility>
 
 namespace bijam::diagram {
 
@@ -15,6 +17,21 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // N_S / N_L of the iso-lines drawn on the map (the paper's Fig. 1c draws a few such).
 constexpr double iso_ratios[] = {0.5, 1.0, 2.0, 5.0, 10.0, 20.0};
+
+// A script or caption in the words of the grid's dimension. They are written for disks, and
+// their braces are gnuplot's (n_{L1}, '10^{%L}'), so they take no placeholders: for spheres
+// the particle and the dimension are replaced, which is all that differs (the Furnas model is
+// the same in 3D, diagram_features.hpp).
+std::string in_dimension(std::string text, int dimension) {
+  if (dimension != 3)
+    return text;
+  for (const auto& [from, to] :
+       {std::pair<std::string_view, std::string_view>{"disk", "sphere"}, {"2D", "3D"}})
+    for (std::size_t at = text.find(from); at != std::string::npos;
+         at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  return text;
+}
 
 // --- data files -----------------------------------------------------------------------
 
@@ -45,7 +62,7 @@ std::string points_dat(const DiagramInput& in, const DiagramAnalysis& a) {
       s += fmt::format(
           "{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", dat(d), dat(xs),
           dat(g.fn(d, c)), dat(p->runs ? p->xs : nan), dat(p->runs ? p->fn : nan),
-          dat(ns_over_nl(xs, d)), p->runs, p->failed, p->two, majority_two(*p) ? 1 : 0,
+          dat(ns_over_nl(xs, d, g.dimension)), p->runs, p->failed, p->two, majority_two(*p) ? 1 : 0,
           static_cast<int>(region[i * g.composition.size() + j]), dat(mean_or_nan(p->phi_j1)),
           dat(std_or_nan(p->phi_j1)), dat(mean_or_nan(p->phi_j2)), dat(std_or_nan(p->phi_j2)),
           dat(mean_or_nan(p->n_l1)), dat(mean_or_nan(p->n_s1)), dat(mean_or_nan(p->n_s2)),
@@ -144,13 +161,19 @@ bool covers_extremum(const DiagramAnalysis& a, double x, double delta) {
 
 std::string iso_dat(const DiagramAnalysis& a, std::string& labels,
                     std::vector<std::pair<double, double>>& label_at) {
-  std::string s = "# bijam diagram: lines of constant N_S/N_L, X_S = r delta^2 / (1 + r "
-                  "delta^2)\n# (one block per ratio r)\n# columns: 1 r  2 delta  3 X_S\n";
+  const bool spheres = a.grid.dimension == 3;
+  std::string s = fmt::format("# bijam diagram: lines of constant N_S/N_L, X_S = r delta^{0} / "
+                              "(1 + r delta^{0})\n# (one block per ratio r)\n# columns: 1 r  2 "
+                              "delta  3 X_S\n",
+                              a.grid.dimension);
   labels = "# bijam diagram: where each N_S/N_L line leaves the plotted rectangle\n"
            "# columns: 1 X_S  2 delta  3 label\n";
   bool first = true;
   for (double r : iso_ratios) {
-    const auto xs_of = [r](double d) { return r * d * d / (1.0 + r * d * d); };
+    // A small particle's share of the volume is delta^d of a large one's.
+    const auto xs_of = [r, spheres](double d) {
+      return spheres ? r * d * d * d / (1.0 + r * d * d * d) : r * d * d / (1.0 + r * d * d);
+    };
     // The line rises with delta: drawn only if it crosses the plotted rectangle.
     if (xs_of(a.delta_hi) < a.xs_lo || xs_of(a.delta_lo) > a.xs_hi)
       continue;
@@ -167,7 +190,8 @@ std::string iso_dat(const DiagramAnalysis& a, std::string& labels,
     const double inset_x = 0.03 * (a.xs_hi - a.xs_lo);
     double d = a.delta_hi - inset_d;
     if (xs_of(a.delta_hi) > a.xs_hi)
-      d = std::sqrt(a.xs_hi / (r * (1.0 - a.xs_hi)));
+      d = spheres ? std::cbrt(a.xs_hi / (r * (1.0 - a.xs_hi)))
+                  : std::sqrt(a.xs_hi / (r * (1.0 - a.xs_hi)));
     double x = std::min(xs_of(d), a.xs_hi - inset_x);
     // Moved down its line, off a minimum's or the maximum's marker.
     for (int step = 0; step < 10 && covers_extremum(a, x, d) && d - inset_d > a.delta_lo; ++step) {
@@ -181,12 +205,13 @@ std::string iso_dat(const DiagramAnalysis& a, std::string& labels,
 }
 
 std::string furnas_dat(const DiagramAnalysis& a) {
+  // The same limits in either dimension (diagram_features.hpp); phi_mono is the dimension's.
   std::string s = fmt::format(
-      "# bijam diagram: Furnas' 2D limits for delta -> 0 with phi_mono = {:.6f}\n"
+      "# bijam diagram: Furnas' {} limits for delta -> 0 with phi_mono = {:.6f}\n"
       "# large: phi_mono/(1 - X_S) (shown while below 1); small: phi_mono/(phi_mono + (1 -\n"
       "# phi_mono) X_S); model: the large limit below their crossing X_S* = {:.6f}, the "
       "small one above\n# columns: 1 X_S  2 large  3 small  4 model\n",
-      a.phi_mono, a.furnas_xs);
+      a.grid.dimension == 3 ? "3D (spheres)" : "2D", a.phi_mono, a.furnas_xs);
   for (int k = 0; k <= 400; ++k) {
     const double x = k / 400.0;
     const double large = x < 1.0 ? furnas_large_limit(x, a.phi_mono) : nan;
@@ -540,8 +565,9 @@ plot 'furnas.dat' using 1:4 with lines lw 2.5 lc 'black' title 'Furnas model', \
 
 } // namespace
 
-std::vector<DiagramFigure> figures(const std::string& backbone, FigureFormat format) {
-  return {
+std::vector<DiagramFigure> figures(const std::string& backbone, FigureFormat format,
+                                   int dimension) {
+  std::vector<DiagramFigure> out = {
       {"fig1a_surface.gp", picture_name("fig1a_surface", format), "Fig. 1a: the phi_J surface",
        "The interpolated phi_J1 over (X_S, delta) with the measured grid averages: black "
        "circles the first transition, red triangles the second (runs that found one)."},
@@ -572,6 +598,11 @@ std::vector<DiagramFigure> figures(const std::string& backbone, FigureFormat for
        "(black: the large-disk limit below the crossing, the mixed limit above; grey: each "
        "limit continued); dotted: the Furnas crossing, red dashed: the emerging X_S*."},
   };
+  for (DiagramFigure& f : out) {
+    f.title = in_dimension(f.title, dimension);
+    f.caption = in_dimension(f.caption, dimension);
+  }
+  return out;
 }
 
 std::map<std::string, std::string> figure_files(const DiagramInput& input, const DiagramAnalysis& a,
@@ -593,9 +624,9 @@ std::map<std::string, std::string> figure_files(const DiagramInput& input, const
       {"fig1a_surface.gp", fig1a_gp()},
       {"fig1c_map.gp", fig1c_gp()},
       {"fig1b_phi_vs_xs.gp", fig1b_gp()},
-      {"fig2_fractions.gp", fig2_gp(input.backbone)},
-      {"figS3_overlap.gp", figs3_gp()},
-      {"figS4_furnas.gp", figs4_gp()},
+      {"fig2_fractions.gp", in_dimension(fig2_gp(input.backbone), a.grid.dimension)},
+      {"figS3_overlap.gp", in_dimension(figs3_gp(), a.grid.dimension)},
+      {"figS4_furnas.gp", in_dimension(figs4_gp(), a.grid.dimension)},
   };
   files["iso_labels.dat"] = iso_labels;
   return files;

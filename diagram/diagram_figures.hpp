@@ -16,8 +16,10 @@ struct DiagramFigure {
 };
 
 // In the order report.md shows them, each picture named with the format's extension.
-// `backbone`: what the runs' n_L and n_S count (DiagramInput::backbone), for labels.
-std::vector<DiagramFigure> figures(const std::string& backbone, FigureFormat format);
+// `backbone`: what the runs' n_L and n_S count (DiagramInput::backbone), for labels; the
+// captions name disks (dimension 2) or spheres (3).
+std::vector<DiagramFigure> figures(const std::string& backbone, FigureFormat format,
+                                   int dimension = 2);
 
 // File name -> text of every .dat and .gp file the figures' scripts read; common.gp
 // selects the terminal of `format`.

@@ -138,6 +138,7 @@ void claims_under_other_definitions(const DiagramInput& in, const DiagramOptions
 std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const DiagramAnalysis& a,
                       const DiagramSummary& summary, const std::string& gnuplot_version) {
   const DiagramGrid& g = a.grid;
+  const bool spheres = in.dimension == 3;
   const PointAverage* any = nullptr;
   std::size_t runs = 0, failed = 0;
   for (const PointAverage& p : g.points) {
@@ -156,10 +157,11 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
     title += " + " + fs::path(path).filename().string();
   s += fmt::format("# Jamming diagram of {}\n\n", title);
   s += fmt::format("Written by bijam {} (`bijam diagram`) from `{}`: {} backend, {} contact, "
-                   "N = {}, {} size ratios x {} compositions ({} grid points, {} runs "
+                   "N = {}{}, {} size ratios x {} compositions ({} grid points, {} runs "
                    "finished, {} failed).\n\n",
                    version, in.source, any->backend, any->contact.empty() ? "?" : any->contact,
-                   any->n, g.delta.size(), g.composition.size(), present, runs, failed);
+                   any->n, spheres ? " spheres (3D)" : "", g.delta.size(), g.composition.size(),
+                   present, runs, failed);
 
   s += "## Findings\n\n";
   s += "### Emerging point of the second transition\n\n" + emerging_text(a) + "\n";
@@ -205,7 +207,8 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
   }
   s += "\n";
 
-  s += "### Furnas' 2D limits\n\n";
+  // The model's limits are those of either dimension, phi_mono the data's (diagram_features.hpp).
+  s += spheres ? "### Furnas' 3D limits (spheres)\n\n" : "### Furnas' 2D limits\n\n";
   if (a.phi_mono_given)
     s += fmt::format("phi_mono = {:.5f}, given with --phi-mono (the data's monodisperse "
                      "value, from {}, is {:.5f}).",
@@ -225,19 +228,24 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
                      a.emerging.xs, a.emerging.xs_error, a.emerging.xs - a.furnas_xs);
   s += "\n\n";
 
-  s += "For comparison, the paper (Petit & Sperl, DEM with Hertz contacts, N = 5000, three "
-       "realisations) finds the emerging point near (X_S*, delta*) = (0.21, 0.25), minima of "
-       "phi_J near (delta, X_S) = (0.8, 0.4) and (0.35, 0.05), and phi_mono ~ 0.81, hence a "
-       "Furnas crossing at 0.16.\n\n";
+  s += spheres ? "The paper's numbers (Petit & Sperl, emerging point near (X_S*, delta*) = "
+                 "(0.21, 0.25), phi_mono ~ 0.81, a Furnas crossing at 0.16) are those of 2D "
+                 "disks, not of this sweep's spheres.\n\n"
+               : "For comparison, the paper (Petit & Sperl, DEM with Hertz contacts, N = 5000, "
+                 "three realisations) finds the emerging point near (X_S*, delta*) = (0.21, "
+                 "0.25), minima of phi_J near (delta, X_S) = (0.8, 0.4) and (0.35, 0.05), and "
+                 "phi_mono ~ 0.81, hence a Furnas crossing at 0.16.\n\n";
   s += "## Figures\n\n";
-  for (const DiagramFigure& f : figures(in.backbone, opt.format))
+  for (const DiagramFigure& f : figures(in.backbone, opt.format, in.dimension))
     s += fmt::format("### {}\n\n![{}]({})\n\n{} Script: `{}`.\n\n", f.title, f.title, f.picture,
                      f.caption, f.script);
 
   s += "## phi_J against the number fraction f_n\n\n";
-  s += "f_n = N_S / N, the composition of Koeze et al. 2016 and O'Hern et al. 2003, from "
-       "X_S = f_n delta^2 / (1 - f_n + f_n delta^2). Means ± standard deviations over the "
-       "finished realisations; phi_J2 over those that found a second transition.\n\n";
+  s += fmt::format("f_n = N_S / N, the composition of Koeze et al. 2016 and O'Hern et al. "
+                   "2003, from X_S = f_n delta^{0} / (1 - f_n + f_n delta^{0}). Means ± standard "
+                   "deviations over the finished realisations; phi_J2 over those that found a "
+                   "second transition.\n\n",
+                   g.dimension);
   s += "| delta | X_S | f_n | N_S/N_L | runs | two | phi_J1 | phi_J2 |\n"
        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t i = 0; i < g.delta.size(); ++i)
@@ -247,7 +255,7 @@ std::string report_md(const DiagramInput& in, const DiagramOptions& opt, const D
         continue;
       const double d = g.delta[i], c = g.composition[j];
       s += fmt::format("| {:.4g} | {:.4f} | {:.4f} | {} | {} | {} | {} | {} |\n", d, g.xs(d, c),
-                       g.fn(d, c), cell(ns_over_nl(g.xs(d, c), d), 3), p->runs, p->two,
+                       g.fn(d, c), cell(ns_over_nl(g.xs(d, c), d, g.dimension), 3), p->runs, p->two,
                        mean_pm(p->phi_j1), mean_pm(p->phi_j2));
     }
   s += "\n";
@@ -318,7 +326,7 @@ DiagramSummary write_diagram_report(const DiagramInput& input, const DiagramOpti
 
     for (const auto& [name, text] : figure_files(input, a, options.format))
       write_report_file(temp / name, text);
-    for (const DiagramFigure& f : figures(input.backbone, options.format)) {
+    for (const DiagramFigure& f : figures(input.backbone, options.format, input.dimension)) {
       render(options.gnuplot, temp, f, options.format);
       summary.figures.push_back(f.picture);
     }

@@ -27,10 +27,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Colours of the paper's Fig. 3.
-constexpr const char* colour_backbone = "0x00c8e0"; // cyan, Z >= 4
-constexpr const char* colour_marginal = "0x2040c0"; // blue, Z = 3
-constexpr const char* colour_rattler = "0xd62728";  // red,  Z < 3
+// Colours of the paper's Fig. 3, its classes at Z >= d + 2, Z = d + 1 and Z < d + 1 (z_class).
+constexpr const char* colour_backbone = "0x00c8e0"; // cyan, Z >= 4 disks, Z >= 5 spheres
+constexpr const char* colour_marginal = "0x2040c0"; // blue, Z = 3 disks, Z = 4 spheres
+constexpr const char* colour_rattler = "0xd62728";  // red,  Z < 3 disks, Z < 4 spheres
 
 std::string base_name(const std::string& path) {
   return fs::path(path).filename().string();
@@ -426,7 +426,11 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
   const ParameterValue* rule = run.parameters.find("backbone_rule");
   const bool paper =
       rule && std::holds_alternative<std::string>(*rule) && std::get<std::string>(*rule) == "paper";
-  const char* backbone = paper ? "backbone (Z ≥ 4)" : "rigid cluster (pruned: Z < 3 removed)";
+  // The rules' thresholds are those of the run's dimension (d + 2 and d + 1).
+  const int dim = run.composition.dimension;
+  const std::string backbone =
+      paper ? fmt::format("backbone (Z ≥ {})", paper_min_contacts(dim))
+            : fmt::format("rigid cluster (pruned: Z < {} removed)", pruned_min_contacts(dim));
   const Transitions& tr = run.transitions;
   if (tr.count > 0)
     phi_rigid = std::min(phi_rigid, tr.phi_j1);
@@ -438,9 +442,9 @@ Figure fractions_figure(const RunResult& run, const FigureFiles& files, bool of_
                      "`set autoscale xfix`\n# shows every state.\n"
                      "set xrange [{}:{}]\n",
                      real(phi_rigid - margin), real(phi_max + 0.02 * (phi_max - phi_rigid)));
-    s += fmt::format("set xlabel \"φ   (below φ = {:.4f} no disk is in the {}: n_L = n_S = "
+    s += fmt::format("set xlabel \"φ   (below φ = {:.4f} no {} is in the {}: n_L = n_S = "
                      "0)\"\n",
-                     phi_rigid, paper ? "backbone" : "rigid cluster");
+                     phi_rigid, dim == 3 ? "sphere" : "disk", paper ? "backbone" : "rigid cluster");
   } else {
     s += "set autoscale xfix\nset xlabel \"φ\"\n";
   }

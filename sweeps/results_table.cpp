@@ -1,5 +1,8 @@
 #include "sweeps/results_table.hpp"
 
+#include "io/dimension_words.hpp"
+#include "packing/dimension.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -11,52 +14,59 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // Units as in the run file's traces (io/run_record.cpp); the summary's keys take
-// theirs from summary_key_doc, the others are described here.
-std::vector<Column> make_columns() {
+// theirs from summary_key_doc, the others are described here, in wordings of
+// io/dimension_words.hpp. `dimension` is a column of 3D tables only, so that a 2D table
+// is what it was before 3D.
+std::vector<Column> make_columns(int dimension) {
   using K = ColumnKind;
-  return {{"task", K::Int, "index", "task number (delta-major, then composition, then seed)"},
-          {"status", K::Text, "text",
-           "ok, unconverged (a minimisation or stage did not converge) "
-           "or failed"},
-          {"error", K::Text, "text", "why a failed task failed (empty otherwise)"},
-          {"backend", K::Text},
-          {"contact", K::Text},
-          {"minimiser", K::Text},
-          {"delta", K::Double},
-          {"xs_requested", K::Double},
-          {"xs", K::Double},
-          {"fn", K::Double},
-          {"N", K::Int},
-          {"N_L", K::Int},
-          {"N_S", K::Int},
-          {"NS_over_NL", K::Double, "1", "N_S / N_L"},
-          {"seed", K::UInt},
-          {"converged", K::Int},
-          {"transitions", K::Int},
-          {"phi_J1", K::Double},
-          {"phi_J2", K::Double},
-          {"n_L1", K::Double},
-          {"n_S1", K::Double},
-          {"n_L2", K::Double},
-          {"n_S2", K::Double},
-          {"dn_S", K::Double, "1", "n_S2 - n_S1, the small disks' jump at the second transition"},
-          {"n_S1_of_all", K::Double},
-          {"n_S2_of_all", K::Double},
-          {"n_S1_window", K::Double},
-          {"alpha1", K::Double},
-          {"alpha2", K::Double},
-          {"Z1", K::Double},
-          {"P1", K::Double},
-          {"backbone_disks1", K::Int},
-          {"backbone_contacts1", K::Int},
-          {"isostatic_contacts1", K::Int},
-          {"Z2", K::Double},
-          {"P2", K::Double},
-          {"wall_s", K::Double},
-          {"force_evaluations", K::Int},
-          {"minimisations", K::Int},
-          {"steps", K::Int},
-          {"warnings", K::Text}};
+  std::vector<Column> columns = {
+      {"task", K::Int, "index", "task number (delta-major, then composition, then seed)"},
+      {"status", K::Text, "text",
+       "ok, unconverged (a minimisation or stage did not converge) "
+       "or failed"},
+      {"error", K::Text, "text", "why a failed task failed (empty otherwise)"},
+      {"backend", K::Text},
+      {"contact", K::Text},
+      {"minimiser", K::Text},
+      {"dimension", K::Int},
+      {"delta", K::Double},
+      {"xs_requested", K::Double},
+      {"xs", K::Double},
+      {"fn", K::Double},
+      {"N", K::Int},
+      {"N_L", K::Int},
+      {"N_S", K::Int},
+      {"NS_over_NL", K::Double, "1", "N_S / N_L"},
+      {"seed", K::UInt},
+      {"converged", K::Int},
+      {"transitions", K::Int},
+      {"phi_J1", K::Double},
+      {"phi_J2", K::Double},
+      {"n_L1", K::Double},
+      {"n_S1", K::Double},
+      {"n_L2", K::Double},
+      {"n_S2", K::Double},
+      {"dn_S", K::Double, "1", "n_S2 - n_S1, the small {disks}' jump at the second transition"},
+      {"n_S1_of_all", K::Double},
+      {"n_S2_of_all", K::Double},
+      {"n_S1_window", K::Double},
+      {"alpha1", K::Double},
+      {"alpha2", K::Double},
+      {"Z1", K::Double},
+      {"P1", K::Double},
+      {"backbone_disks1", K::Int},
+      {"backbone_contacts1", K::Int},
+      {"isostatic_contacts1", K::Int},
+      {"Z2", K::Double},
+      {"P2", K::Double},
+      {"wall_s", K::Double},
+      {"force_evaluations", K::Int},
+      {"minimisations", K::Int},
+      {"steps", K::Int},
+      {"warnings", K::Text}};
+  if (dimension == 2)
+    std::erase_if(columns, [](const Column& c) { return std::string_view(c.name) == "dimension"; });
+  return columns;
 }
 
 double to_number(const ParameterValue& v) {
@@ -82,9 +92,17 @@ void put(Summary& s, const std::string& key, SummaryValue v) {
 
 } // namespace
 
-const std::vector<Column>& table_columns() {
-  static const std::vector<Column> columns = make_columns();
-  return columns;
+const std::vector<Column>& table_columns(int dimension) {
+  check_dimension(dimension);
+  static const std::vector<Column> columns[] = {make_columns(2), make_columns(3)};
+  return columns[dimension - min_dimension];
+}
+
+int table_dimension(const std::vector<TableRow>& rows) {
+  for (const TableRow& r : rows)
+    if (r.number("dimension") == 3.0)
+      return 3;
+  return 2;
 }
 
 const SummaryValue* TableRow::find(const std::string& key) const {
@@ -144,6 +162,11 @@ TableRow row_from_failure(const Task& task, const Grid& grid, const std::string&
   row.status = "failed";
   row.error = error;
   put(row.values, "backend", std::string(grid.backend));
+  // A failed run has no summary to carry its dimension: the grid's options give it, so a
+  // 3D sweep whose runs all failed still has a table in the words of spheres.
+  for (const auto& [key, value] : grid.options)
+    if (key == "dimension" && value == "3")
+      put(row.values, "dimension", std::int64_t{3});
   put(row.values, "delta", task.delta);
   put(row.values, grid.composition_key == "xs" ? "xs_requested" : "fn", task.composition);
   put(row.values, "N", static_cast<std::int64_t>(grid.n));
@@ -153,11 +176,14 @@ TableRow row_from_failure(const Task& task, const Grid& grid, const std::string&
 }
 
 void write_table(hdf5::Group& group, const std::vector<TableRow>& rows) {
+  const int dimension = table_dimension(rows);
+  const DimensionWords& words = dimension_words(dimension);
   std::string order;
-  for (const Column& col : table_columns()) {
+  for (const Column& col : table_columns(dimension)) {
     const std::string name = col.name;
-    const SummaryKeyDoc described =
-        col.units ? SummaryKeyDoc{col.units, col.description} : summary_key_doc(name);
+    const SummaryKeyDoc described = col.units
+                                        ? SummaryKeyDoc{col.units, in_words(col.description, words)}
+                                        : summary_key_doc(name, dimension);
     const hdf5::Doc doc = described.doc();
     order += (order.empty() ? "" : ",") + name;
     if (name == "task") {
@@ -205,7 +231,8 @@ std::vector<TableRow> read_table(const hdf5::Group& group) {
   rows.resize(tasks.size());
   for (std::size_t k = 0; k < tasks.size(); ++k)
     rows[k].task = static_cast<std::size_t>(tasks[k]);
-  for (const Column& col : table_columns()) {
+  // Every column a table of any dimension may hold; a 2D table has no `dimension`.
+  for (const Column& col : table_columns(max_dimension)) {
     const std::string name = col.name;
     if (name == "task" || !group.has(name))
       continue;

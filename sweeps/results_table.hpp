@@ -34,15 +34,21 @@ enum class ColumnKind { Int, UInt, Double, Text }; // UInt: seeds, all 64 bits
 struct Column {
   const char* name;
   ColumnKind kind;
-  // The dataset's `units` and `description`; null for a summary key, which takes
-  // summary_key_doc's.
+  // The dataset's `units` and `description` (a wording of io/dimension_words.hpp); null for
+  // a summary key, which takes summary_key_doc's.
   const char* units = nullptr;
   const char* description = nullptr;
 };
-const std::vector<Column>& table_columns();
+// A table of spheres has a `dimension` column (3) after `minimiser`; one of disks has none, its
+// columns those of the tables before 3D. Throws InputError for a dimension other than 2 or 3.
+const std::vector<Column>& table_columns(int dimension = 2);
+
+// The dimension of a table's runs: 3 where a row says so (its `dimension` value), else 2.
+int table_dimension(const std::vector<TableRow>& rows);
 
 // Column datasets under `group` (one per column, rows in task order). Absent
-// numbers are stored as NaN, the missing-value marker h5py and pandas expect.
+// numbers are stored as NaN, the missing-value marker h5py and pandas expect. The columns
+// and their `units` and `description` are those of the rows' dimension (table_dimension).
 void write_table(hdf5::Group& group, const std::vector<TableRow>& rows);
 std::vector<TableRow> read_table(const hdf5::Group& group);
 
