@@ -267,12 +267,14 @@ int TableCommand::execute() const {
                        {"alpha2", stat(p.alpha2)}});
     }
   } else {
-    for (const Column& col : table_columns())
+    // A table of spheres has its `dimension` column; one of disks prints as before 3D.
+    const std::vector<Column>& columns = table_columns(table_dimension(c.rows));
+    for (const Column& col : columns)
       header.emplace_back(col.name);
     for (const TableRow& r : c.rows) {
       std::vector<std::string> line;
       nlohmann::json obj;
-      for (const Column& col : table_columns()) {
+      for (const Column& col : columns) {
         const std::string name = col.name;
         if (name == "task") {
           line.push_back(std::to_string(r.task));

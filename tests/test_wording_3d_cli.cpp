@@ -130,6 +130,29 @@ TEST_CASE("a 3D sweep's table: spheres, F_0/d_L^2, delta^3 and a dimension colum
   CHECK_THAT(table.get_string("columns"), Catch::Contains(",minimiser,dimension,delta,"));
   // Read back, the rows keep their dimension.
   CHECK(table_dimension(read_sweep_file(h5).rows) == 3);
+
+  // `bijam table` prints the column too, with the rows' value.
+  const Outcome csv = run_bijam("table --csv spheres.h5", in.dir.path, in.capture.path);
+  REQUIRE(csv.status == 0);
+  const std::vector<std::string> header = csv_header(csv.out);
+  const auto column = std::find(header.begin(), header.end(), "dimension");
+  REQUIRE(column != header.end());
+  CHECK(header.size() == table_columns(3).size());
+  const auto at = static_cast<std::size_t>(column - header.begin());
+  std::istringstream lines(csv.out);
+  std::string line;
+  std::getline(lines, line); // the header
+  std::size_t rows = 0;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');)
+      cells.push_back(cell);
+    REQUIRE(cells.size() > at);
+    CHECK(cells[at] == "3");
+    ++rows;
+  }
+  CHECK(rows == 4);
 }
 
 TEST_CASE("a 2D sweep's table: no dimension column, the units and words of disks", "[cli][sweep]") {
