@@ -93,7 +93,14 @@ std::string definition_sensitivity_markdown(const std::vector<DefinitionOutcome>
                      "pruned k = {} core and Z >= {})",
                      pruned_min_contacts(3), paper_min_contacts(3));
   s += ": two transitions for delta <~ 0.25 and X_S <~ 0.21, emerging point (X_S*, delta*) = "
-       "(0.21, 0.25).\n\n"
+       "(0.21, 0.25).";
+  // The 3D paper's point is the reference a sphere diagram is read against (issue 26); how it
+  // was located (criterion, backbone rule, grid) is not known
+  // (docs/three-dimensions-literature.md).
+  if (spheres)
+    s += " Spheres (Petit, Kumar, Luding & Sperl, PRL 2020, linear contacts): "
+         "emerging point (X_S*, delta*) ~ (0.21, 0.22).";
+  s += "\n\n"
        "| backbone | n_S | runs with two transitions | grid points with two (of) | "
        "largest delta, X_S with two | emerging point (X_S*, delta*) |\n"
        "| --- | --- | --- | --- | --- | --- |\n";

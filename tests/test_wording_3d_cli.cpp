@@ -212,7 +212,8 @@ TEST_CASE("diagram of a 3D paper-rule sweep: Z >= 5, spheres, the N_S/N_L and f_
   const std::string sensitivity =
       section(md, "### Definition sensitivity of the second transition");
   CHECK_THAT(sensitivity, Catch::Contains("| Z >= 5 (the runs') |") &&
-                              Catch::Contains("these runs are of spheres"));
+                              Catch::Contains("these runs are of spheres") &&
+                              Catch::Contains("emerging point (X_S*, delta*) ~ (0.21, 0.22)"));
   CHECK_THAT(md, !Catch::Contains("Z >= 4"));
   const std::string figures = section(md, "## Figures");
   CHECK_THAT(figures, Catch::Contains("small (b) spheres in the backbone (Z >= 5)") &&
