@@ -114,11 +114,13 @@ template <int D> void NeighbourList::build_in(const Packing& p) {
     g.radius = std::max(g.radius, p.radius[i]);
     r_max = std::max(r_max, p.radius[i]);
   }
+  // Few large particles among many small ones (a small delta at a large X_S) make a box only a
+  // couple of large diameters wide: say how many large ones there are, since that is the cause.
   if (box < 2.0 * (2.0 * r_max + skin_))
     throw InputError(fmt::format(
-        "the periodic box (side {:.4g}) is smaller than twice the interaction range {:.4g}: "
-        "use more disks or a lower packing fraction",
-        box, 2.0 * r_max + skin_));
+        "the periodic box (side {:.4g}) is smaller than twice the interaction range {:.4g} ({} "
+        "large {} of {}): use more {} or a lower packing fraction",
+        box, 2.0 * r_max + skin_, groups[0].members.size(), particle_noun(D), n, particle_noun(D)));
 
   // Bin each group into its own grid; cell_start_ holds all grids back to back.
   std::array<std::size_t, 2> grid_offset{};

@@ -1,4 +1,5 @@
 #include "packing/composition.hpp"
+#include "packing/error.hpp"
 #include "packing/initial_configuration.hpp"
 #include "packing/neighbour_list.hpp"
 #include "packing/random.hpp"
@@ -6,6 +7,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fmt/format.h>
 
 using namespace bijam;
 
@@ -262,4 +264,23 @@ TEST_CASE("a plain update measures the displacements that bounded ones then add 
 TEST_CASE("a near-pair fraction outside (0, 1] is refused", "[packing][neighbours]") {
   CHECK_THROWS_WITH(NeighbourList(0.1, 0.0), Catch::Contains("must be in (0, 1]"));
   CHECK_THROWS_WITH(NeighbourList(0.1, 1.5), Catch::Contains("must be in (0, 1]"));
+}
+
+// A small delta at a large X_S leaves few large spheres in a box a couple of diameters wide:
+// the list refuses it (the minimum image would miss contacts), saying why in 3D words.
+TEST_CASE("a box narrower than twice the interaction range is refused, naming the large "
+          "particles",
+          "[neighbour]") {
+  const Composition c = composition_from_xs(0.1, 0.4, 5000, 3);
+  REQUIRE(c.n_large < 10);
+  const Packing p = random_packing(c, 0.85, 1);
+  NeighbourList list(0.025);
+  try {
+    list.build(p);
+    FAIL("a box of side " << p.box << " was accepted");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::Contains(fmt::format("({} large spheres of 5000)", c.n_large)) &&
+                         Catch::Contains("use more spheres"));
+  }
 }
