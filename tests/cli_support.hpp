@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <fcntl.h>
@@ -28,6 +29,22 @@ inline std::vector<std::string> entries(const fs::path& dir) {
     names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// The rows of a .dat file that are not comments, split into numbers.
+inline std::vector<std::vector<double>> dat_rows(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream ls(line);
+    std::vector<double> row;
+    for (std::string cell; ls >> cell;)
+      row.push_back(cell == "NaN" ? std::nan("") : std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 inline std::size_t line_count(const std::string& s) {

@@ -83,22 +83,6 @@ double phi_j1(const std::string& run_file) {
   return r.transitions.phi_j1;
 }
 
-// The rows of a .dat file that are not comments, split into numbers.
-std::vector<std::vector<double>> dat_rows(const std::string& text) {
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::istringstream ls(line);
-    std::vector<double> row;
-    for (std::string cell; ls >> cell;)
-      row.push_back(cell == "NaN" ? std::nan("") : std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 bool mentions_disks(const std::string& text) {
   return text.find("disk") != std::string::npos;
 }

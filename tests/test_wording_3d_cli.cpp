@@ -88,22 +88,6 @@ std::string section(const std::string& md, const std::string& heading) {
   return md.substr(at, end == std::string::npos ? std::string::npos : end - at);
 }
 
-// The rows of a .dat file that are not comments, split into numbers.
-std::vector<std::vector<double>> dat_rows(const std::string& text) {
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::istringstream ls(line);
-    std::vector<double> row;
-    for (std::string cell; ls >> cell;)
-      row.push_back(cell == "NaN" ? std::nan("") : std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 } // namespace
 
 TEST_CASE("a 3D sweep's table: spheres, F_0/d_L^2, delta^3 and a dimension column of 3",
