@@ -155,7 +155,8 @@ int ReanalyseCommand::execute() const {
     throw InputError(fmt::format("{} stores no runs to re-analyse", input_));
   SweepHeader header = sweep.header;
   const std::string note = reanalysis_note(network_from_parameters(runs.front().parameters).rule,
-                                           locator_from_parameters(runs.front().parameters));
+                                           locator_from_parameters(runs.front().parameters),
+                                           runs.front().composition.dimension);
   header.grid_text += "\n# " + note + "\n";
   write_sweep_file(output_, header, rows, [&](std::size_t k) -> std::optional<RunResult> {
     if (run_of_row[k] == SIZE_MAX)
@@ -194,7 +195,8 @@ int ReanalyseCommand::reanalyse_convergence(const ReanalysisChoice& choice) cons
     r.summary = run_summary(*r.result);
     if (note.empty())
       note = reanalysis_note(network_from_parameters(r.result->parameters).rule,
-                             locator_from_parameters(r.result->parameters));
+                             locator_from_parameters(r.result->parameters),
+                             r.result->composition.dimension);
     ++done;
   }
   if (done == 0)

@@ -117,10 +117,8 @@ NetworkOptions network_from_parameters(const Parameters& p) {
   return net;
 }
 
-namespace {
-
-// The note in the words of the run's dimension: a run of spheres counts n_S of all spheres.
-std::string note_of(BackboneRule rule, const LocatorOptions& opt, int dimension) {
+// A run of spheres counts n_S of all spheres: the note says which.
+std::string reanalysis_note(BackboneRule rule, const LocatorOptions& opt, int dimension) {
   return fmt::format("transitions re-located on the stored trace states (backbone {}, n_S {}, "
                      "n_S* = {}, min gap {}, min rise {}, n_S1 window {}, least n_L {}): "
                      "phi_J1 and phi_J2 have "
@@ -129,14 +127,6 @@ std::string note_of(BackboneRule rule, const LocatorOptions& opt, int dimension)
                      opt.ns_of_all ? fmt::format("of all {}", particle_noun(dimension))
                                    : std::string("per species"),
                      opt.ns_threshold, opt.min_gap, opt.min_rise, opt.ns1_window, opt.min_nl);
-}
-
-} // namespace
-
-std::string reanalysis_note(BackboneRule rule, const LocatorOptions& opt) {
-  // Its callers print it for a whole file and do not pass a dimension: the 2D words, which
-  // each re-analysed run's own note (note_of, in reanalyse_run) corrects for spheres.
-  return note_of(rule, opt, 2);
 }
 
 RunResult reanalyse_run(const RunResult& run, const ReanalysisChoice& choice) {
@@ -208,13 +198,13 @@ RunResult reanalyse_run(const RunResult& run, const ReanalysisChoice& choice) {
   p.set("ns1_window", loc.ns1_window);
   p.set("min_nl", loc.min_nl);
   p.set("reanalysed", true);
-  p.set("reanalysis", note_of(rule, loc, run.composition.dimension));
+  p.set("reanalysis", reanalysis_note(rule, loc, run.composition.dimension));
 
   std::erase_if(out.warnings, [](const std::string& w) {
     return w == "the packing never jammed on the decompression branch" ||
            w.starts_with("transitions re-located on the stored trace states");
   });
-  out.warnings.push_back(note_of(rule, loc, run.composition.dimension));
+  out.warnings.push_back(reanalysis_note(rule, loc, run.composition.dimension));
   if (t.count == 0)
     out.warnings.push_back("the packing never jammed on the decompression branch");
   // A DEM branch ends a margin below the phi_J1 of the run's own definitions; under

@@ -32,7 +32,8 @@ struct ReanalysisChoice {
 // asked for (files of schema 1 hold one rule only).
 RunResult reanalyse_run(const RunResult& run, const ReanalysisChoice& choice);
 
-// The note every re-analysed run carries in its warnings and parameters.
-std::string reanalysis_note(BackboneRule rule, const LocatorOptions& opt);
+// The note every re-analysed run carries in its warnings and parameters, in the words of the
+// runs' dimension (2: disks, 3: spheres).
+std::string reanalysis_note(BackboneRule rule, const LocatorOptions& opt, int dimension = 2);
 
 } // namespace bijam

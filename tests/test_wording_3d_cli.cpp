@@ -293,3 +293,16 @@ TEST_CASE("help names both dimensions' thresholds, and a re-analysed 3D run's no
   REQUIRE(note != r.warnings.end());
   CHECK_THAT(*note, Catch::Contains("n_S of all spheres"));
 }
+
+TEST_CASE("reanalyse of a 3D sweep prints and stores its note in the words of spheres",
+          "[cli][reanalyse][3d]") {
+  const Inputs& in = inputs();
+  const Outcome o = run_bijam("reanalyse spheres.h5 -o spheres-all.h5 --ns-fraction all",
+                              in.dir.path, in.capture.path);
+  INFO(o.err);
+  REQUIRE(o.status == 0);
+  CHECK_THAT(o.out, Catch::Contains("n_S of all spheres") && !Catch::Contains("disks"));
+  // The note also lands in the re-analysed sweep's grid text, which `table` and `diagram` show.
+  CHECK_THAT(read_sweep_file(in.file("spheres-all.h5")).header.grid_text,
+             Catch::Contains("n_S of all spheres"));
+}
